@@ -1,0 +1,2 @@
+//! `trajgen`: the generator's command-line tool.
+fn main() {}

@@ -1,0 +1,1 @@
+//! Conic problems in standard form.

@@ -1,0 +1,280 @@
+//! Sparsity patterns: compressed sparse columns and the static KKT pattern.
+
+/// "No parent" marker in an elimination tree.
+pub const NO_PARENT: usize = usize::MAX;
+
+/// A borrowed matrix in compressed sparse column form (0-based, row indices
+/// strictly increasing within a column).
+#[derive(Clone, Copy, Debug)]
+pub struct CscRef<'a, F> {
+    /// Number of rows.
+    pub nrows: usize,
+    /// Number of columns.
+    pub ncols: usize,
+    /// Column pointers, `ncols + 1` entries.
+    pub colptr: &'a [usize],
+    /// Row index of each stored entry.
+    pub rowval: &'a [usize],
+    /// Value of each stored entry.
+    pub nzval: &'a [F],
+}
+
+impl<'a, F> CscRef<'a, F> {
+    /// Number of stored entries.
+    pub fn nnz(&self) -> usize {
+        self.rowval.len()
+    }
+
+    /// True when both matrices have the same shape and stored pattern.
+    pub fn same_pattern<G>(&self, other: &CscRef<'_, G>) -> bool {
+        self.nrows == other.nrows
+            && self.ncols == other.ncols
+            && self.colptr == other.colptr
+            && self.rowval == other.rowval
+    }
+
+    /// Checks shape, monotone column pointers, in-range and strictly
+    /// increasing row indices, and matching value count.
+    pub fn check(&self) -> Result<(), PatternError> {
+        if self.colptr.len() != self.ncols + 1 || self.nzval.len() != self.rowval.len() {
+            return Err(PatternError::Length);
+        }
+        if self.colptr.first() != Some(&0) || self.colptr.last() != Some(&self.rowval.len()) {
+            return Err(PatternError::ColumnPointers);
+        }
+        for w in self.colptr.windows(2) {
+            let (a, b) = (w[0], w[1]);
+            if a > b || b > self.rowval.len() {
+                return Err(PatternError::ColumnPointers);
+            }
+            let col = self.rowval.get(a..b).ok_or(PatternError::ColumnPointers)?;
+            let mut prev: Option<usize> = None;
+            for &r in col {
+                if r >= self.nrows || prev.is_some_and(|p| p >= r) {
+                    return Err(PatternError::RowIndex);
+                }
+                prev = Some(r);
+            }
+        }
+        Ok(())
+    }
+}
+
+/// What is wrong with a pattern or with data that should match one.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PatternError {
+    /// A slice has the wrong length.
+    Length,
+    /// Column pointers are not monotone or do not span the row indices.
+    ColumnPointers,
+    /// A row index is out of range or not strictly increasing.
+    RowIndex,
+    /// The data's sparsity differs from the one the pattern was built for.
+    Mismatch,
+    /// The upper-triangular matrix has an entry below the diagonal.
+    NotUpperTriangular,
+    /// The cone description does not add up to the number of rows of `G`.
+    Cones,
+    /// The workspace slice is shorter than [`ConicDims::workspace_len`].
+    Workspace,
+}
+
+/// Problem dimensions and nonzero counts: everything that sizes the storage.
+///
+/// All sizes are known at generation time, so a generated crate evaluates
+/// [`ConicDims::workspace_len`] in a `const`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ConicDims {
+    /// Number of variables.
+    pub n: usize,
+    /// Number of equality rows (rows of `A`).
+    pub p: usize,
+    /// Number of conic rows (rows of `G`).
+    pub m: usize,
+    /// Number of nonnegative-orthant rows (the first `l` rows of `G`).
+    pub l: usize,
+    /// Number of second-order cones.
+    pub num_soc: usize,
+    /// Stored entries of the upper triangle of `P`.
+    pub nnz_p: usize,
+    /// Stored entries of `A`.
+    pub nnz_a: usize,
+    /// Stored entries of `G`.
+    pub nnz_g: usize,
+    /// Stored entries of the upper triangle of the KKT matrix.
+    pub nnz_kkt: usize,
+    /// Stored entries of the strictly lower factor `L`.
+    pub nnz_l: usize,
+}
+
+impl ConicDims {
+    /// KKT dimension `n + p + m`.
+    pub const fn kkt_dim(&self) -> usize {
+        self.n + self.p + self.m
+    }
+
+    /// Number of floats the solver needs in its workspace slice.
+    pub const fn workspace_len(&self) -> usize {
+        let n = self.n;
+        let mt = self.p + self.m; // all constraint rows
+        let nk = self.kkt_dim();
+        // iterate (x, z, s), step (dx, dz, ds), constant-rhs solution (x1, z1),
+        // residual vectors (rx, rz), and two scratch vectors per space
+        let vectors = 9 * n + 11 * mt;
+        // scaled data copies
+        let data = self.nnz_p + self.nnz_a + self.nnz_g + n + mt;
+        // equilibration (D, E, scratch)
+        let equil = 2 * n + 2 * mt;
+        // cone scaling: w or w-bar per row, lambda per row, eta per cone
+        let cones = 2 * self.m + self.num_soc;
+        // KKT values (regularized and plain diagonal), factor, rhs/solution and refinement
+        let kkt = self.nnz_kkt + nk + self.nnz_l + 2 * nk + 5 * nk;
+        vectors + data + equil + cones + kkt
+    }
+
+    /// Bytes of float workspace for a scalar of `scalar_bytes` bytes.
+    pub const fn workspace_bytes(&self, scalar_bytes: usize) -> usize {
+        self.workspace_len() * scalar_bytes
+    }
+}
+
+/// The static sparsity structure of the KKT system and of its `L D L'`
+/// factorization, computed ahead of time.
+///
+/// Index spaces: the *natural* KKT ordering stacks `x` (n), the equality
+/// multipliers `y` (p) and the conic multipliers `z` (m). The factorization
+/// works in the *permuted* ordering: position `k` holds natural index
+/// `perm[k]`, and `iperm[perm[k]] == k`.
+///
+/// The KKT upper triangle, in permuted ordering and CSC form, is given by
+/// `kkt_colptr`/`kkt_rowval`. The maps send every data nonzero to its slot
+/// in the KKT values array:
+/// * `p_map[t]`: the `t`-th stored entry of the upper triangle of `P`;
+/// * `a_map[t]`: the `t`-th stored entry of `A` (block `A'` in the KKT);
+/// * `g_map[t]`: the `t`-th stored entry of `G`;
+/// * `diag_map[i]`: the diagonal entry of natural index `i` (always stored);
+/// * `soc_map`: for each cone in order, its strictly upper entries `(i, j)`,
+///   `0 <= i < j < q`, listed column by column (`j` outer, `i` inner).
+///
+/// The factor `L` (strictly lower, CSC in permuted ordering, sorted rows) is
+/// `l_colptr`/`l_rowval`; `etree` is its elimination tree ([`NO_PARENT`] at
+/// roots). For the up-looking numeric factorization, row `k` of `L` lists its
+/// column indices (ascending) in `lrow_col[lrow_ptr[k]..lrow_ptr[k+1]]` and,
+/// at the same positions, where that entry sits in `l_rowval` (`lrow_pos`).
+#[derive(Clone, Copy, Debug)]
+pub struct KktPattern<'a> {
+    /// Dimensions and counts.
+    pub dims: ConicDims,
+    /// Second-order cone sizes, in row order.
+    pub soc: &'a [usize],
+    /// Permuted position to natural index.
+    pub perm: &'a [usize],
+    /// Natural index to permuted position.
+    pub iperm: &'a [usize],
+    /// Elimination tree of the permuted KKT matrix.
+    pub etree: &'a [usize],
+    /// Column pointers of the permuted KKT upper triangle.
+    pub kkt_colptr: &'a [usize],
+    /// Row indices of the permuted KKT upper triangle.
+    pub kkt_rowval: &'a [usize],
+    /// KKT slot of each stored entry of `P`'s upper triangle.
+    pub p_map: &'a [usize],
+    /// KKT slot of each stored entry of `A`.
+    pub a_map: &'a [usize],
+    /// KKT slot of each stored entry of `G`.
+    pub g_map: &'a [usize],
+    /// KKT slot of each diagonal entry, by natural index.
+    pub diag_map: &'a [usize],
+    /// KKT slots of the off-diagonal entries of each cone's `W'W` block.
+    pub soc_map: &'a [usize],
+    /// Column pointers of `L`.
+    pub l_colptr: &'a [usize],
+    /// Row indices of `L`.
+    pub l_rowval: &'a [usize],
+    /// Row pointers of the row-wise index of `L`.
+    pub lrow_ptr: &'a [usize],
+    /// Column index of each entry in the row-wise index of `L`.
+    pub lrow_col: &'a [usize],
+    /// Position in `l_rowval` of each entry in the row-wise index of `L`.
+    pub lrow_pos: &'a [usize],
+}
+
+impl KktPattern<'_> {
+    /// Structural self-check of every array: lengths, ranges, and
+    /// consistency of the row-wise index with the column-wise one. Runs in
+    /// time linear in the pattern size; [`solve`](super::solve) calls it
+    /// before using the pattern, so a corrupted pattern is a status, never
+    /// an out-of-bounds access.
+    pub fn check(&self) -> Result<(), PatternError> {
+        let d = &self.dims;
+        let nk = d.kkt_dim();
+        let soc_rows: usize = self.soc.iter().sum();
+        if self.soc.len() != d.num_soc || d.l + soc_rows != d.m || self.soc.contains(&0) {
+            return Err(PatternError::Cones);
+        }
+        let soc_off: usize = self.soc.iter().map(|q| q * (q - 1) / 2).sum();
+        let lens = [
+            (self.perm.len(), nk),
+            (self.iperm.len(), nk),
+            (self.etree.len(), nk),
+            (self.kkt_colptr.len(), nk + 1),
+            (self.kkt_rowval.len(), d.nnz_kkt),
+            (self.p_map.len(), d.nnz_p),
+            (self.a_map.len(), d.nnz_a),
+            (self.g_map.len(), d.nnz_g),
+            (self.diag_map.len(), nk),
+            (self.soc_map.len(), soc_off),
+            (self.l_colptr.len(), nk + 1),
+            (self.l_rowval.len(), d.nnz_l),
+            (self.lrow_ptr.len(), nk + 1),
+            (self.lrow_col.len(), d.nnz_l),
+            (self.lrow_pos.len(), d.nnz_l),
+        ];
+        if lens.iter().any(|&(a, b)| a != b) {
+            return Err(PatternError::Length);
+        }
+        for (k, &i) in self.perm.iter().enumerate() {
+            if self.iperm.get(i) != Some(&k) {
+                return Err(PatternError::Mismatch);
+            }
+        }
+        let kkt = CscRef { nrows: nk, ncols: nk, colptr: self.kkt_colptr, rowval: self.kkt_rowval, nzval: self.kkt_rowval };
+        kkt.check()?;
+        for j in 0..nk {
+            // every column ends with its diagonal (upper triangle, sorted rows)
+            let last = self.kkt_colptr[j + 1].checked_sub(1).and_then(|p| self.kkt_rowval.get(p));
+            if last != Some(&j) {
+                return Err(PatternError::NotUpperTriangular);
+            }
+        }
+        for map in [self.p_map, self.a_map, self.g_map, self.diag_map, self.soc_map] {
+            if map.iter().any(|&t| t >= d.nnz_kkt) {
+                return Err(PatternError::RowIndex);
+            }
+        }
+        let l = CscRef { nrows: nk, ncols: nk, colptr: self.l_colptr, rowval: self.l_rowval, nzval: self.l_rowval };
+        l.check()?;
+        for j in 0..nk {
+            let p = self.etree[j];
+            if p != NO_PARENT && (p <= j || p >= nk) {
+                return Err(PatternError::Mismatch);
+            }
+            let col = &self.l_rowval[self.l_colptr[j]..self.l_colptr[j + 1]];
+            if col.first().is_some_and(|&r| r <= j) {
+                return Err(PatternError::NotUpperTriangular);
+            }
+        }
+        let lr = CscRef { nrows: nk, ncols: nk, colptr: self.lrow_ptr, rowval: self.lrow_col, nzval: self.lrow_col };
+        lr.check()?;
+        for k in 0..nk {
+            for t in self.lrow_ptr[k]..self.lrow_ptr[k + 1] {
+                let j = self.lrow_col[t];
+                let pos = self.lrow_pos[t];
+                if j >= k || pos < self.l_colptr[j] || pos >= self.l_colptr[j + 1] || self.l_rowval[pos] != k {
+                    return Err(PatternError::Mismatch);
+                }
+            }
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,18 @@
+//! `solver-core`: the `#![no_std]` runtime that every generated trajectory
+//! optimizer links.
+//!
+//! * [`conic`]: a primal-dual interior-point method for quadratic-objective
+//!   second-order cone programs whose KKT sparsity pattern is fixed ahead of
+//!   time (computed by the generator, handed over as slices).
+//! * [`float`]: the scalar abstraction (`f64` or `f32`, elementary functions
+//!   from `libm`).
+//!
+//! No heap, no panics on any input, every loop bounded by a setting.
+#![no_std]
+#![forbid(unsafe_code)]
+#![deny(missing_docs)]
+
+pub mod conic;
+pub mod float;
+
+pub use float::Float;
