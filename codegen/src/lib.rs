@@ -3,7 +3,13 @@
 //!
 //! * [`socp`]: conic problems in standard form: the JSON reader, the static
 //!   KKT structure analysis (fill-reducing ordering, elimination tree, factor
-//!   pattern) and the emitter of a fixed-pattern conic solver crate.
+//!   pattern), a heap-backed host solver and the emitter of a fixed-pattern
+//!   conic solver crate.
+//! * [`problem`]: the trajectory-optimization problem language, its symbolic
+//!   engine (expression DAG, differentiation, common-subexpression
+//!   elimination), an interpreter of the same DAG, and the emitter of the
+//!   unrolled dynamics and Jacobians.
 #![forbid(unsafe_code)]
 
+pub mod problem;
 pub mod socp;

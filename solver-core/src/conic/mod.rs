@@ -40,4 +40,6 @@ mod solver;
 
 pub use pattern::{ConicDims, CscRef, KktPattern, NO_PARENT, PatternError};
 pub use settings::Settings;
-pub use solver::{ConicObserver, Info, IterationRecord, NoObserver, Problem, SolutionMut, Status, solve};
+pub use solver::{
+    ConicObserver, Info, IterationRecord, NoObserver, Problem, SolutionMut, Status, solve,
+};

@@ -238,21 +238,41 @@ impl KktPattern<'_> {
                 return Err(PatternError::Mismatch);
             }
         }
-        let kkt = CscRef { nrows: nk, ncols: nk, colptr: self.kkt_colptr, rowval: self.kkt_rowval, nzval: self.kkt_rowval };
+        let kkt = CscRef {
+            nrows: nk,
+            ncols: nk,
+            colptr: self.kkt_colptr,
+            rowval: self.kkt_rowval,
+            nzval: self.kkt_rowval,
+        };
         kkt.check()?;
         for j in 0..nk {
             // every column ends with its diagonal (upper triangle, sorted rows)
-            let last = self.kkt_colptr[j + 1].checked_sub(1).and_then(|p| self.kkt_rowval.get(p));
+            let last = self.kkt_colptr[j + 1]
+                .checked_sub(1)
+                .and_then(|p| self.kkt_rowval.get(p));
             if last != Some(&j) {
                 return Err(PatternError::NotUpperTriangular);
             }
         }
-        for map in [self.p_map, self.a_map, self.g_map, self.diag_map, self.soc_map] {
+        for map in [
+            self.p_map,
+            self.a_map,
+            self.g_map,
+            self.diag_map,
+            self.soc_map,
+        ] {
             if map.iter().any(|&t| t >= d.nnz_kkt) {
                 return Err(PatternError::RowIndex);
             }
         }
-        let l = CscRef { nrows: nk, ncols: nk, colptr: self.l_colptr, rowval: self.l_rowval, nzval: self.l_rowval };
+        let l = CscRef {
+            nrows: nk,
+            ncols: nk,
+            colptr: self.l_colptr,
+            rowval: self.l_rowval,
+            nzval: self.l_rowval,
+        };
         l.check()?;
         for j in 0..nk {
             let p = self.etree[j];
@@ -264,13 +284,23 @@ impl KktPattern<'_> {
                 return Err(PatternError::NotUpperTriangular);
             }
         }
-        let lr = CscRef { nrows: nk, ncols: nk, colptr: self.lrow_ptr, rowval: self.lrow_col, nzval: self.lrow_col };
+        let lr = CscRef {
+            nrows: nk,
+            ncols: nk,
+            colptr: self.lrow_ptr,
+            rowval: self.lrow_col,
+            nzval: self.lrow_col,
+        };
         lr.check()?;
         for k in 0..nk {
             for t in self.lrow_ptr[k]..self.lrow_ptr[k + 1] {
                 let j = self.lrow_col[t];
                 let pos = self.lrow_pos[t];
-                if j >= k || pos < self.l_colptr[j] || pos >= self.l_colptr[j + 1] || self.l_rowval[pos] != k {
+                if j >= k
+                    || pos < self.l_colptr[j]
+                    || pos >= self.l_colptr[j + 1]
+                    || self.l_rowval[pos] != k
+                {
                     return Err(PatternError::Mismatch);
                 }
             }

@@ -1,0 +1,2 @@
+//! The trajectory-optimization problem language and its symbolic engine.
+pub mod cli;
