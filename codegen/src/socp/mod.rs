@@ -2,8 +2,14 @@
 //! format, the static KKT structure analysis, a heap-backed host solver over
 //! the same `solver-core` runtime, and the emitter of fixed-pattern crates.
 
+mod analysis;
+mod error;
 mod problem;
 
+pub use analysis::{
+    KktAnalysis, Ordering, analyze, analyze_with, elimination_tree, factor_pattern,
+};
+pub use error::SocpError;
 pub use problem::{Csc, SocpProblem};
 
 pub mod cli;

@@ -1,5 +1,6 @@
 //! The owned conic problem.
 
+use super::error::SocpError;
 use solver_core::conic::{CscRef, Problem};
 
 /// An owned sparse matrix in compressed sparse column form (0-based).
@@ -143,5 +144,216 @@ impl SocpProblem {
             g: self.g.as_ref(),
             h: &self.h,
         }
+    }
+}
+
+impl Csc {
+    /// Checks the shape (`nrows x ncols`), the column pointers and the row
+    /// indices (in range, strictly increasing within each column); with
+    /// `upper`, also that no entry lies below the diagonal. `name` prefixes
+    /// the field paths in the error.
+    ///
+    /// # Errors
+    /// A [`SocpError::Field`] naming the first offending entry.
+    pub fn check_structure(
+        &self,
+        name: &str,
+        nrows: usize,
+        ncols: usize,
+        upper: bool,
+    ) -> Result<(), SocpError> {
+        if self.nrows != nrows || self.ncols != ncols {
+            return Err(SocpError::field(
+                name,
+                format!(
+                    "expected a {nrows} x {ncols} matrix, found {} x {}",
+                    self.nrows, self.ncols
+                ),
+            ));
+        }
+        if self.colptr.len() != ncols + 1 {
+            return Err(SocpError::field(
+                format!("{name}.colptr"),
+                format!(
+                    "expected {} entries (columns + 1), found {}",
+                    ncols + 1,
+                    self.colptr.len()
+                ),
+            ));
+        }
+        if self.nzval.len() != self.rowval.len() {
+            return Err(SocpError::field(
+                format!("{name}.nzval"),
+                format!(
+                    "expected {} entries (one per row index), found {}",
+                    self.rowval.len(),
+                    self.nzval.len()
+                ),
+            ));
+        }
+        if self.colptr.first() != Some(&0) {
+            return Err(SocpError::field(format!("{name}.colptr[0]"), "must be 0"));
+        }
+        let nnz = self.rowval.len();
+        for j in 0..ncols {
+            let (a, b) = (self.colptr[j], self.colptr[j + 1]);
+            if b < a {
+                return Err(SocpError::field(
+                    format!("{name}.colptr[{}]", j + 1),
+                    format!("column pointers decrease ({a} then {b})"),
+                ));
+            }
+            if b > nnz {
+                return Err(SocpError::field(
+                    format!("{name}.colptr[{}]", j + 1),
+                    format!("value {b} exceeds the number of row indices {nnz}"),
+                ));
+            }
+            let mut prev: Option<usize> = None;
+            for t in a..b {
+                let r = self.rowval[t];
+                let field = || format!("{name}.rowval[{t}]");
+                if r >= nrows {
+                    return Err(SocpError::field(
+                        field(),
+                        format!("row index {r} out of range 0..{nrows}"),
+                    ));
+                }
+                if let Some(p) = prev {
+                    if p == r {
+                        return Err(SocpError::field(
+                            field(),
+                            format!("duplicate entry ({r}, {j})"),
+                        ));
+                    }
+                    if p > r {
+                        return Err(SocpError::field(
+                            field(),
+                            format!("row indices of column {j} are not sorted ({p} before {r})"),
+                        ));
+                    }
+                }
+                if upper && r > j {
+                    return Err(SocpError::field(
+                        field(),
+                        format!(
+                            "entry ({r}, {j}) is below the diagonal; give the upper triangle only"
+                        ),
+                    ));
+                }
+                prev = Some(r);
+            }
+        }
+        if self.colptr.last() != Some(&nnz) {
+            return Err(SocpError::field(
+                format!("{name}.colptr[{ncols}]"),
+                format!(
+                    "must equal the number of row indices {nnz}, found {}",
+                    self.colptr.last().copied().unwrap_or(0)
+                ),
+            ));
+        }
+        Ok(())
+    }
+}
+
+fn check_finite(name: &str, v: &[f64]) -> Result<(), SocpError> {
+    match v.iter().position(|x| !x.is_finite()) {
+        Some(i) => Err(SocpError::field(
+            format!("{name}[{i}]"),
+            format!("value {} is not finite", v[i]),
+        )),
+        None => Ok(()),
+    }
+}
+
+fn check_len(name: &str, v: &[f64], len: usize) -> Result<(), SocpError> {
+    if v.len() == len {
+        Ok(())
+    } else {
+        Err(SocpError::field(
+            name,
+            format!("expected {len} entries, found {}", v.len()),
+        ))
+    }
+}
+
+impl SocpProblem {
+    /// Checks every size and sparsity structure: vector lengths, matrix
+    /// shapes, CSC validity, `P` upper triangular, `l + sum(q) == m`, no
+    /// cone of size 0, `n >= 1`. Values are not inspected (see
+    /// [`SocpProblem::check_values`]).
+    ///
+    /// # Errors
+    /// A [`SocpError::Field`] naming the first offending field.
+    pub fn check_structure(&self) -> Result<(), SocpError> {
+        if self.n == 0 {
+            return Err(SocpError::field("n", "must be at least 1"));
+        }
+        if let Some(i) = self.q.iter().position(|&q| q == 0) {
+            return Err(SocpError::field(format!("q[{i}]"), "cone size 0"));
+        }
+        let soc_rows = self
+            .q
+            .iter()
+            .try_fold(0usize, |acc, &q| acc.checked_add(q))
+            .ok_or_else(|| SocpError::field("q", "cone sizes overflow"))?;
+        if self.l.checked_add(soc_rows) != Some(self.m) {
+            return Err(SocpError::field(
+                "q",
+                format!(
+                    "l + sum(q) = {} + {soc_rows} does not equal m = {}",
+                    self.l, self.m
+                ),
+            ));
+        }
+        check_len("c", &self.c, self.n)?;
+        check_len("b", &self.b, self.p)?;
+        check_len("h", &self.h, self.m)?;
+        if let Some(p) = &self.p_upper {
+            p.check_structure("P", self.n, self.n, true)?;
+        }
+        self.a.check_structure("A", self.p, self.n, false)?;
+        self.g.check_structure("G", self.m, self.n, false)?;
+        Ok(())
+    }
+
+    /// Checks that every value (matrix entries and vectors) is finite.
+    ///
+    /// # Errors
+    /// A [`SocpError::Field`] naming the first non-finite entry.
+    pub fn check_values(&self) -> Result<(), SocpError> {
+        if let Some(p) = &self.p_upper {
+            check_finite("P.nzval", &p.nzval)?;
+        }
+        check_finite("c", &self.c)?;
+        check_finite("A.nzval", &self.a.nzval)?;
+        check_finite("b", &self.b)?;
+        check_finite("G.nzval", &self.g.nzval)?;
+        check_finite("h", &self.h)?;
+        Ok(())
+    }
+
+    /// True when `other` has the same dimensions, cones and sparsity
+    /// (values may differ).
+    pub fn same_structure(&self, other: &SocpProblem) -> bool {
+        let pat = |a: &Csc, b: &Csc| {
+            a.nrows == b.nrows && a.ncols == b.ncols && a.colptr == b.colptr && a.rowval == b.rowval
+        };
+        self.n == other.n
+            && self.m == other.m
+            && self.p == other.p
+            && self.l == other.l
+            && self.q == other.q
+            && match (&self.p_upper, &other.p_upper) {
+                (None, None) => true,
+                (Some(a), Some(b)) => pat(a, b),
+                _ => false,
+            }
+            && pat(&self.a, &other.a)
+            && pat(&self.g, &other.g)
+            && self.c.len() == other.c.len()
+            && self.b.len() == other.b.len()
+            && self.h.len() == other.h.len()
     }
 }
