@@ -11,6 +11,8 @@
 #![no_std]
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
+// `!(a > b)` is deliberate throughout: it is also true when `a` is NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod conic;
 pub mod float;

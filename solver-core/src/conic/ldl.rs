@@ -1,1 +1,126 @@
-//! placeholder
+//! Numeric `L D L'` factorization and triangular solves over a static
+//! pattern (up-looking, row by row).
+//!
+//! Row `k` of `L` solves `L(0:k,0:k) D l = K(0:k, k)`; the nonzeros of that
+//! row and their slots in `L` are listed in the pattern, so the numeric loop
+//! does no symbolic work at all. Entries of column `j` above row `k` are
+//! exactly those stored before the slot of `(k, j)`, because rows are sorted.
+
+use super::pattern::KktPattern;
+use crate::float::Float;
+
+/// Outcome of a numeric factorization.
+pub(crate) struct FactorStats {
+    /// Pivots replaced by dynamic regularization.
+    pub regularized: usize,
+}
+
+/// Factors the permuted KKT matrix whose upper-triangle values are `kval`.
+///
+/// `positive(k)` tells the expected pivot sign of permuted position `k`
+/// (quasi-definite: positive for primal variables, negative for multipliers).
+/// A pivot with the wrong sign or magnitude below `eps` is replaced by
+/// `+-delta`. Returns `None` when a pivot is not finite.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn factor<F: Float>(
+    pat: &KktPattern<'_>,
+    kval: &[F],
+    positive: impl Fn(usize) -> bool,
+    lx: &mut [F],
+    d: &mut [F],
+    dinv: &mut [F],
+    y: &mut [F],
+    eps: F,
+    delta: F,
+) -> Option<FactorStats> {
+    let nk = pat.dims.kkt_dim();
+    let mut regularized = 0usize;
+    for v in y.iter_mut() {
+        *v = F::ZERO;
+    }
+    for k in 0..nk {
+        let c0 = *pat.kkt_colptr.get(k)?;
+        let c1 = *pat.kkt_colptr.get(k + 1)?;
+        let mut dk = F::ZERO;
+        for (r, v) in pat.kkt_rowval.get(c0..c1)?.iter().zip(kval.get(c0..c1)?) {
+            if *r == k {
+                dk = *v;
+            } else if let Some(yr) = y.get_mut(*r) {
+                *yr = *v;
+            }
+        }
+        let r0 = *pat.lrow_ptr.get(k)?;
+        let r1 = *pat.lrow_ptr.get(k + 1)?;
+        let cols = pat.lrow_col.get(r0..r1)?;
+        let poss = pat.lrow_pos.get(r0..r1)?;
+        for (&j, &pos) in cols.iter().zip(poss) {
+            let yj = match y.get_mut(j) {
+                Some(v) => core::mem::replace(v, F::ZERO),
+                None => return None,
+            };
+            let start = *pat.l_colptr.get(j)?;
+            let rows = pat.l_rowval.get(start..pos)?;
+            let (head, tail) = lx.split_at_mut_checked(pos)?;
+            let vals = head.get(start..)?;
+            for (r, l) in rows.iter().zip(vals) {
+                if let Some(yr) = y.get_mut(*r) {
+                    *yr -= *l * yj;
+                }
+            }
+            let lkj = yj * *dinv.get(j)?;
+            *tail.first_mut()? = lkj;
+            dk -= lkj * yj;
+        }
+        if !dk.is_finite() {
+            return None;
+        }
+        let pos = positive(k);
+        if (pos && dk <= eps) || (!pos && dk >= -eps) {
+            dk = if pos { delta } else { -delta };
+            regularized += 1;
+        }
+        *d.get_mut(k)? = dk;
+        *dinv.get_mut(k)? = F::ONE / dk;
+    }
+    Some(FactorStats { regularized })
+}
+
+/// Solves `L D L' x = b` in place (permuted ordering).
+pub(crate) fn solve_in_place<F: Float>(pat: &KktPattern<'_>, lx: &[F], dinv: &[F], x: &mut [F]) {
+    let nk = pat.dims.kkt_dim();
+    for j in 0..nk {
+        let (Some(&c0), Some(&c1)) = (pat.l_colptr.get(j), pat.l_colptr.get(j + 1)) else {
+            return;
+        };
+        let xj = x.get(j).copied().unwrap_or(F::ZERO);
+        if xj == F::ZERO {
+            continue;
+        }
+        let (Some(rows), Some(vals)) = (pat.l_rowval.get(c0..c1), lx.get(c0..c1)) else {
+            return;
+        };
+        for (r, l) in rows.iter().zip(vals) {
+            if let Some(xr) = x.get_mut(*r) {
+                *xr -= *l * xj;
+            }
+        }
+    }
+    for (xi, di) in x.iter_mut().zip(dinv) {
+        *xi *= *di;
+    }
+    for j in (0..nk).rev() {
+        let (Some(&c0), Some(&c1)) = (pat.l_colptr.get(j), pat.l_colptr.get(j + 1)) else {
+            return;
+        };
+        let (Some(rows), Some(vals)) = (pat.l_rowval.get(c0..c1), lx.get(c0..c1)) else {
+            return;
+        };
+        let mut acc = x.get(j).copied().unwrap_or(F::ZERO);
+        for (r, l) in rows.iter().zip(vals) {
+            acc -= *l * x.get(*r).copied().unwrap_or(F::ZERO);
+        }
+        if let Some(xj) = x.get_mut(j) {
+            *xj = acc;
+        }
+    }
+}

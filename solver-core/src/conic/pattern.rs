@@ -116,19 +116,18 @@ impl ConicDims {
     /// Number of floats the solver needs in its workspace slice.
     pub const fn workspace_len(&self) -> usize {
         let n = self.n;
-        let mt = self.p + self.m; // all constraint rows
+        let mt = self.p + self.m;
         let nk = self.kkt_dim();
-        // iterate (x, z, s), step (dx, dz, ds), constant-rhs solution (x1, z1),
-        // residual vectors (rx, rz), and two scratch vectors per space
-        let vectors = 9 * n + 11 * mt;
+        // iterate, step, constant-rhs solution, residuals and scratch
+        let vectors = 6 * n + 10 * mt + 2 * nk;
         // scaled data copies
         let data = self.nnz_p + self.nnz_a + self.nnz_g + n + mt;
-        // equilibration (D, E, scratch)
+        // equilibration scalings and scratch
         let equil = 2 * n + 2 * mt;
-        // cone scaling: w or w-bar per row, lambda per row, eta per cone
+        // cone scaling points, lambda, eta
         let cones = 2 * self.m + self.num_soc;
-        // KKT values (regularized and plain diagonal), factor, rhs/solution and refinement
-        let kkt = self.nnz_kkt + nk + self.nnz_l + 2 * nk + 5 * nk;
+        // KKT values, true diagonal, factor, pivots, and refinement vectors
+        let kkt = self.nnz_kkt + self.nnz_l + 8 * nk;
         vectors + data + equil + cones + kkt
     }
 

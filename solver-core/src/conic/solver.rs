@@ -1,6 +1,13 @@
 //! The interior-point loop.
 
-use super::pattern::{CscRef, KktPattern};
+use super::cones::Cones;
+use super::equilibrate::{Scaled, Structure, equilibrate};
+use super::kkt::{Kkt, Refine};
+use super::linalg::{
+    all_finite, axpy, copy, csc_gatxpy, csc_gaxpy, dot, fill, norm_inf_scaled, norm_inf_unscaled,
+    scale_into, sym_gaxpy,
+};
+use super::pattern::{CscRef, KktPattern, PatternError};
 use super::settings::Settings;
 use crate::float::Float;
 
@@ -153,6 +160,130 @@ impl<F, T: FnMut(&IterationRecord<F>)> ConicObserver<F> for T {
     }
 }
 
+impl<F: Float> Info<F> {
+    fn with_status(status: Status) -> Self {
+        Info {
+            status,
+            iterations: 0,
+            objective: F::ZERO,
+            dual_objective: F::ZERO,
+            gap_abs: F::ZERO,
+            gap_rel: F::ZERO,
+            res_primal: F::ZERO,
+            res_dual: F::ZERO,
+        }
+    }
+}
+
+/// Checks that the data match the pattern slot by slot: every stored entry
+/// of `P`, `A`, `G` must map to the KKT slot of its (permuted) position.
+fn check_against_pattern<F: Float>(
+    pat: &KktPattern<'_>,
+    pr: &Problem<'_, F>,
+) -> Result<(), PatternError> {
+    pat.check()?;
+    let d = pat.dims;
+    let slot_is = |slot: usize, r: usize, c: usize| -> bool {
+        let (Some(&pr_), Some(&pc)) = (pat.iperm.get(r), pat.iperm.get(c)) else {
+            return false;
+        };
+        let (row, col) = if pr_ <= pc { (pr_, pc) } else { (pc, pr_) };
+        match (
+            pat.kkt_colptr.get(col),
+            pat.kkt_colptr.get(col + 1),
+            pat.kkt_rowval.get(slot),
+        ) {
+            (Some(&a), Some(&b), Some(&rv)) => slot >= a && slot < b && rv == row,
+            _ => false,
+        }
+    };
+    let each = |m: &CscRef<'_, F>,
+                map: &[usize],
+                rows_off: usize,
+                transpose: bool|
+     -> Result<(), PatternError> {
+        m.check()?;
+        if map.len() != m.nnz() {
+            return Err(PatternError::Mismatch);
+        }
+        for (j, w) in m.colptr.windows(2).enumerate() {
+            for t in w[0]..w[1] {
+                let r = *m.rowval.get(t).ok_or(PatternError::RowIndex)?;
+                let (a, b) = if transpose { (j, rows_off + r) } else { (r, j) };
+                if !slot_is(*map.get(t).ok_or(PatternError::Mismatch)?, a, b) {
+                    return Err(PatternError::Mismatch);
+                }
+            }
+        }
+        Ok(())
+    };
+    match &pr.p_upper {
+        Some(p) => {
+            if p.nrows != d.n || p.ncols != d.n || p.nnz() != d.nnz_p {
+                return Err(PatternError::Mismatch);
+            }
+            for (j, w) in p.colptr.windows(2).enumerate() {
+                if p.rowval
+                    .get(w[0]..w[1])
+                    .is_some_and(|rows| rows.iter().any(|&r| r > j))
+                {
+                    return Err(PatternError::NotUpperTriangular);
+                }
+            }
+            each(p, pat.p_map, 0, false)?;
+        }
+        None => {
+            if d.nnz_p != 0 {
+                return Err(PatternError::Mismatch);
+            }
+        }
+    }
+    if pr.a.nrows != d.p || pr.a.ncols != d.n || pr.g.nrows != d.m || pr.g.ncols != d.n {
+        return Err(PatternError::Mismatch);
+    }
+    each(&pr.a, pat.a_map, d.n, true)?;
+    each(&pr.g, pat.g_map, d.n + d.p, true)?;
+    if pr.c.len() != d.n || pr.b.len() != d.p || pr.h.len() != d.m {
+        return Err(PatternError::Length);
+    }
+    Ok(())
+}
+
+fn data_finite<F: Float>(pr: &Problem<'_, F>) -> bool {
+    all_finite(pr.c)
+        && all_finite(pr.b)
+        && all_finite(pr.h)
+        && all_finite(pr.a.nzval)
+        && all_finite(pr.g.nzval)
+        && pr.p_upper.as_ref().is_none_or(|p| all_finite(p.nzval))
+}
+
+/// Takes the next `len` floats of the workspace.
+fn take<'w, F>(rest: &mut &'w mut [F], len: usize) -> Option<&'w mut [F]> {
+    let r = core::mem::take(rest);
+    let (a, b) = r.split_at_mut_checked(len)?;
+    *rest = b;
+    Some(a)
+}
+
+/// Iterate-dependent quantities at one iteration.
+#[derive(Clone, Copy)]
+struct Measures<F> {
+    pcost: F,
+    dcost: F,
+    gap_abs: F,
+    gap_rel: F,
+    res_primal: F,
+    res_dual: F,
+    /// Normalized `b'z` and `||A'z||` for the primal-infeasibility test.
+    bz_n: F,
+    pinf: F,
+    /// Normalized `q'x` and `max(||Px||, ||Ax + s||)` for dual infeasibility.
+    qx_n: F,
+    dinf: F,
+    ktratio: F,
+}
+
 /// Solves one conic program over a precomputed KKT pattern.
 ///
 /// `work` must hold at least [`ConicDims::workspace_len`](super::ConicDims::workspace_len)
@@ -167,15 +298,558 @@ pub fn solve<F: Float, O: ConicObserver<F>>(
     out: &mut SolutionMut<'_, F>,
     observer: &mut O,
 ) -> Info<F> {
-    let _ = (pattern, problem, settings, work, out, observer);
-    Info {
-        status: Status::NumericalError,
-        iterations: 0,
-        objective: F::ZERO,
-        dual_objective: F::ZERO,
-        gap_abs: F::ZERO,
-        gap_rel: F::ZERO,
-        res_primal: F::ZERO,
-        res_dual: F::ZERO,
+    fill(out.x, F::ZERO);
+    fill(out.y, F::ZERO);
+    fill(out.z, F::ZERO);
+    fill(out.s, F::ZERO);
+    let dims = pattern.dims;
+    let invalid = Info::with_status(Status::InvalidInput);
+    if check_against_pattern(pattern, problem).is_err() || !data_finite(problem) {
+        return invalid;
     }
+    if out.x.len() < dims.n || out.y.len() < dims.p || out.z.len() < dims.m || out.s.len() < dims.m
+    {
+        return invalid;
+    }
+    if work.len() < dims.workspace_len() {
+        return invalid;
+    }
+    match run(pattern, problem, settings, work, out, observer) {
+        Some(info) => info,
+        None => Info::with_status(Status::NumericalError),
+    }
+}
+
+#[allow(clippy::too_many_lines)]
+fn run<F: Float, O: ConicObserver<F>>(
+    pat: &KktPattern<'_>,
+    pr: &Problem<'_, F>,
+    st: &Settings<F>,
+    work: &mut [F],
+    out: &mut SolutionMut<'_, F>,
+    observer: &mut O,
+) -> Option<Info<F>> {
+    let dims = pat.dims;
+    let (n, p, m) = (dims.n, dims.p, dims.m);
+    let mt = p + m;
+    let nk = dims.kkt_dim();
+    let cones = Cones {
+        l: dims.l,
+        soc: pat.soc,
+    };
+    let one = F::ONE;
+    let zero = F::ZERO;
+    let half = F::from_f64(0.5);
+
+    let mut rest = work;
+    let x = take(&mut rest, n)?;
+    let dx = take(&mut rest, n)?;
+    let x1 = take(&mut rest, n)?;
+    let rx = take(&mut rest, n)?;
+    let px = take(&mut rest, n)?;
+    let xt = take(&mut rest, n)?;
+    let z = take(&mut rest, mt)?;
+    let s = take(&mut rest, mt)?;
+    let dz = take(&mut rest, mt)?;
+    let ds = take(&mut rest, mt)?;
+    let z1 = take(&mut rest, mt)?;
+    let rz = take(&mut rest, mt)?;
+    let zt1 = take(&mut rest, mt)?;
+    let zt2 = take(&mut rest, mt)?;
+    let zt3 = take(&mut rest, mt)?;
+    let dcomp = take(&mut rest, mt)?;
+    let rhs = take(&mut rest, nk)?;
+    let sol = take(&mut rest, nk)?;
+    let ps = take(&mut rest, dims.nnz_p)?;
+    let as_ = take(&mut rest, dims.nnz_a)?;
+    let gs = take(&mut rest, dims.nnz_g)?;
+    let qs = take(&mut rest, n)?;
+    let bh = take(&mut rest, mt)?;
+    let dsc = take(&mut rest, n)?;
+    let esc = take(&mut rest, mt)?;
+    let dwork = take(&mut rest, n)?;
+    let ework = take(&mut rest, mt)?;
+    let w = take(&mut rest, m)?;
+    let lambda = take(&mut rest, m)?;
+    let eta = take(&mut rest, dims.num_soc)?;
+    let mut kkt = Kkt {
+        pat,
+        kval: take(&mut rest, dims.nnz_kkt)?,
+        diag_true: take(&mut rest, nk)?,
+        lx: take(&mut rest, dims.nnz_l)?,
+        d: take(&mut rest, nk)?,
+        dinv: take(&mut rest, nk)?,
+        work: take(&mut rest, nk)?,
+        bperm: take(&mut rest, nk)?,
+        xperm: take(&mut rest, nk)?,
+        res: take(&mut rest, nk)?,
+        corr: take(&mut rest, nk)?,
+        eps: zero,
+    };
+    let refine = Refine {
+        enable: st.iterative_refinement_enable,
+        reltol: st.iterative_refinement_reltol,
+        abstol: st.iterative_refinement_abstol,
+        max_iter: st.iterative_refinement_max_iter,
+        stop_ratio: st.iterative_refinement_stop_ratio,
+    };
+
+    // ---- scaled copy of the data -------------------------------------------------
+    if let Some(pu) = &pr.p_upper {
+        copy(pu.nzval, ps);
+    }
+    copy(pr.a.nzval, as_);
+    copy(pr.g.nzval, gs);
+    copy(pr.c, qs);
+    copy(pr.b, bh.get_mut(..p)?);
+    copy(pr.h, bh.get_mut(p..)?);
+    fill(dsc, one);
+    fill(esc, one);
+    let mut sc = Scaled {
+        p: ps,
+        a: as_,
+        g: gs,
+        q: qs,
+        bh,
+        d: dsc,
+        e: esc,
+        c: one,
+    };
+    let structure = Structure {
+        p: pr.p_upper,
+        a: pr.a,
+        g: pr.g,
+    };
+    if st.equilibrate_enable {
+        equilibrate(
+            &structure,
+            &cones,
+            p,
+            &mut sc,
+            dwork,
+            ework,
+            st.equilibrate_max_iter,
+            st.equilibrate_min_scaling,
+            st.equilibrate_max_scaling,
+        );
+    }
+    let Scaled {
+        p: ps,
+        a: as_,
+        g: gs,
+        q: qs,
+        bh,
+        d: dsc,
+        e: esc,
+        c: cscale,
+    } = sc;
+    let ps: &[F] = ps;
+    let as_: &[F] = as_;
+    let gs: &[F] = gs;
+    let qs: &[F] = qs;
+    let bh: &[F] = bh;
+    let dsc: &[F] = dsc;
+    let esc: &[F] = esc;
+
+    // A_full x (stacked) and A_full' z helpers over scaled values
+    let amul = |v: &[F], y: &mut [F]| {
+        let (ya, yg) = y.split_at_mut(p.min(y.len()));
+        csc_gaxpy(&pr.a, as_, v, ya);
+        csc_gaxpy(&pr.g, gs, v, yg);
+    };
+    let atmul = |v: &[F], y: &mut [F]| {
+        let (va, vg) = v.split_at(p.min(v.len()));
+        csc_gatxpy(&pr.a, as_, va, y);
+        csc_gatxpy(&pr.g, gs, vg, y);
+    };
+    let pmul = |v: &[F], y: &mut [F]| {
+        if let Some(pu) = &pr.p_upper {
+            sym_gaxpy(pu, ps, v, y);
+        }
+    };
+
+    // unscaled norms of the data for the relative residuals
+    let norm_q = norm_inf_unscaled(qs, dsc) / cscale;
+    let norm_b = norm_inf_unscaled(bh, esc);
+
+    // ---- KKT assembly and initial point ------------------------------------------
+    kkt.assemble(
+        ps,
+        as_,
+        gs,
+        st.static_regularization_constant,
+        st.static_regularization_proportional,
+    );
+    kkt.identity_cones(&cones);
+    kkt.factor(
+        st.dynamic_regularization_eps,
+        st.dynamic_regularization_delta,
+    )?;
+    if dims.nnz_p > 0 {
+        for (r, q) in rhs.iter_mut().zip(qs) {
+            *r = -*q;
+        }
+        copy(bh, rhs.get_mut(n..)?);
+        kkt.solve(rhs, sol, &refine);
+        copy(sol.get(..n)?, x);
+        copy(sol.get(n..)?, z);
+        scale_into(-one, z, s);
+    } else {
+        fill(rhs, zero);
+        copy(bh, rhs.get_mut(n..)?);
+        kkt.solve(rhs, sol, &refine);
+        copy(sol.get(..n)?, x);
+        scale_into(-one, sol.get(n..)?, s);
+        fill(rhs, zero);
+        for (r, q) in rhs.iter_mut().zip(qs) {
+            *r = -*q;
+        }
+        kkt.solve(rhs, sol, &refine);
+        copy(sol.get(n..)?, z);
+    }
+    fill(s.get_mut(..p)?, zero);
+    cones.shift_to_cone(s.get_mut(p..)?);
+    cones.shift_to_cone(z.get_mut(p..)?);
+    let mut tau = one;
+    let mut kappa = one;
+
+    let degree = F::from_usize(cones.degree() + 1);
+    let mut status = Status::MaxIterations;
+    let iterations;
+    let mut meas;
+    let mut last_step = zero;
+    let mut last_sigma = zero;
+    let mut iter = 0usize;
+    loop {
+        // ---- residuals ----------------------------------------------------------
+        fill(px, zero);
+        pmul(x, px);
+        let xpx = dot(x, px);
+        copy(px, rx);
+        atmul(z, rx);
+        axpy(tau, qs, rx);
+        fill(rz, zero);
+        amul(x, rz);
+        axpy(one, s, rz);
+        axpy(-tau, bh, rz);
+        let qx = dot(qs, x);
+        let bz = dot(bh, z);
+        let rtau = kappa + qx + bz + xpx / tau;
+        let mu = (dot(s.get(p..)?, z.get(p..)?) + tau * kappa) / degree;
+
+        // ---- measures in unscaled units ------------------------------------------
+        let itau = one / tau;
+        let pcost = (half * xpx * itau * itau + qx * itau) / cscale;
+        let dcost = (-half * xpx * itau * itau - bz * itau) / cscale;
+        let gap_abs = (pcost - dcost).abs();
+        let gap_rel = gap_abs / one.max(pcost.abs().min(dcost.abs()));
+        let norm_x = norm_inf_scaled(x, dsc) * itau;
+        let norm_s = norm_inf_unscaled(s, esc) * itau;
+        let norm_z = norm_inf_scaled(z, esc) * itau / cscale;
+        let res_primal = norm_inf_unscaled(rz, esc) * itau / one.max(norm_b + norm_x + norm_s);
+        let res_dual =
+            norm_inf_unscaled(rx, dsc) * itau / cscale / one.max(norm_q + norm_x + norm_z);
+        // infeasibility measures (homogeneous in the rays)
+        let zn = norm_inf_scaled(z, esc) / cscale;
+        fill(xt, zero);
+        atmul(z, xt);
+        let (bz_n, pinf) = if zn > zero {
+            (bz / cscale / zn, norm_inf_unscaled(xt, dsc) / cscale / zn)
+        } else {
+            (zero, zero)
+        };
+        let xn = norm_inf_scaled(x, dsc);
+        fill(zt3, zero);
+        amul(x, zt3);
+        axpy(one, s, zt3);
+        let (qx_n, dinf) = if xn > zero {
+            let pxn = norm_inf_unscaled(px, dsc) / cscale;
+            let axs = norm_inf_unscaled(zt3, esc);
+            (qx / cscale / xn, pxn.max(axs) / xn)
+        } else {
+            (zero, zero)
+        };
+        meas = Measures {
+            pcost,
+            dcost,
+            gap_abs,
+            gap_rel,
+            res_primal,
+            res_dual,
+            bz_n,
+            pinf,
+            qx_n,
+            dinf,
+            ktratio: kappa / tau,
+        };
+        let finite = [pcost, dcost, res_primal, res_dual, tau, kappa, rtau]
+            .iter()
+            .all(|v| v.is_finite());
+
+        // ---- termination ---------------------------------------------------------
+        let done = if !finite {
+            status = Status::NumericalError;
+            true
+        } else if let Some(s_) = check_termination(&meas, st, false) {
+            status = s_;
+            true
+        } else if iter >= st.max_iter {
+            status = check_termination(&meas, st, true)
+                .filter(|s_| *s_ == Status::AlmostSolved)
+                .unwrap_or(Status::MaxIterations);
+            true
+        } else {
+            false
+        };
+        observer.on_iteration(&IterationRecord {
+            iteration: iter,
+            primal_objective: pcost,
+            dual_objective: dcost,
+            gap_abs,
+            res_primal,
+            res_dual,
+            kappa_tau: kappa / tau,
+            mu,
+            sigma: last_sigma,
+            step: last_step,
+        });
+        if done {
+            iterations = iter;
+            break;
+        }
+        iter += 1;
+
+        // ---- scaling and factorization -------------------------------------------
+        let mut ok = cones.update_scaling(s.get(p..)?, z.get(p..)?, w, eta, lambda);
+        if ok {
+            kkt.update_cones(&cones, w, eta);
+            ok = kkt
+                .factor(
+                    st.dynamic_regularization_eps,
+                    st.dynamic_regularization_delta,
+                )
+                .is_some();
+        }
+        if !ok {
+            status = check_termination(&meas, st, true)
+                .filter(|s_| *s_ == Status::AlmostSolved)
+                .unwrap_or(Status::NumericalError);
+            iterations = iter;
+            break;
+        }
+
+        // constant right-hand side [-q; b]
+        for (r, q) in rhs.iter_mut().zip(qs) {
+            *r = -*q;
+        }
+        copy(bh, rhs.get_mut(n..)?);
+        kkt.solve(rhs, sol, &refine);
+        copy(sol.get(..n)?, x1);
+        copy(sol.get(n..)?, z1);
+        let tau_den = kappa / tau - dot(qs, x1) - dot(bh, z1) + xpx / (tau * tau)
+            - (dot(px, x1) + dot(px, x1)) / tau;
+        if !(tau_den > zero) || !tau_den.is_finite() {
+            status = check_termination(&meas, st, true)
+                .filter(|s_| *s_ == Status::AlmostSolved)
+                .unwrap_or(Status::NumericalError);
+            iterations = iter;
+            break;
+        }
+
+        // affine complementarity target: lambda o lambda, tau kappa
+        {
+            let dc = dcomp.get_mut(p..)?;
+            cones.circ(lambda, lambda, dc);
+        }
+        let mut dkappa_rhs = tau * kappa;
+        let mut sigma = zero;
+        let mut alpha = zero;
+        for phase in 0..2 {
+            let eta_step = if phase == 0 { one } else { one - sigma };
+            // zt1 = lambda \ d_s ; zt2 = W zt1 (= d~_s)
+            {
+                let dc = dcomp.get(p..)?;
+                cones.inv_circ(lambda, dc, zt1.get_mut(p..)?);
+                cones.mul_w(w, eta, zt1.get(p..)?, zt2.get_mut(p..)?, false);
+            }
+            for (r, v) in rhs.iter_mut().zip(rx.iter()) {
+                *r = -eta_step * *v;
+            }
+            for ((r, v), i) in rhs.get_mut(n..)?.iter_mut().zip(rz.iter()).zip(0..) {
+                *r = -eta_step * *v
+                    + if i >= p {
+                        zt2.get(i).copied().unwrap_or(zero)
+                    } else {
+                        zero
+                    };
+            }
+            kkt.solve(rhs, sol, &refine);
+            let x2 = sol.get(..n)?;
+            let z2 = sol.get(n..)?;
+            let dtau = (eta_step * rtau - dkappa_rhs / tau
+                + dot(qs, x2)
+                + dot(bh, z2)
+                + (dot(px, x2) + dot(px, x2)) / tau)
+                / tau_den;
+            copy(x2, dx);
+            axpy(dtau, x1, dx);
+            copy(z2, dz);
+            axpy(dtau, z1, dz);
+            // ds = -W (lambda \ d_s + W dz) on the conic rows, 0 on equality rows
+            fill(ds.get_mut(..p)?, zero);
+            {
+                cones.mul_w(w, eta, dz.get(p..)?, zt3.get_mut(p..)?, false);
+                axpy(one, zt1.get(p..)?, zt3.get_mut(p..)?);
+                cones.mul_w(w, eta, zt3.get(p..)?, ds.get_mut(p..)?, false);
+                for v in ds.get_mut(p..)?.iter_mut() {
+                    *v = -*v;
+                }
+            }
+            let dkappa = -(dkappa_rhs + kappa * dtau) / tau;
+            // step length
+            let mut a = one;
+            a = cones.step_length(s.get(p..)?, ds.get(p..)?, a);
+            a = cones.step_length(z.get(p..)?, dz.get(p..)?, a);
+            if dtau < zero {
+                a = a.min(-tau / dtau);
+            }
+            if dkappa < zero {
+                a = a.min(-kappa / dkappa);
+            }
+            if phase == 0 {
+                let s1 = one - a;
+                sigma = s1 * s1 * s1;
+                // Mehrotra: d_s = lambda o lambda + (W^{-1} ds_a) o (W dz_a) - sigma mu e
+                cones.mul_w(w, eta, ds.get(p..)?, zt1.get_mut(p..)?, true);
+                cones.mul_w(w, eta, dz.get(p..)?, zt2.get_mut(p..)?, false);
+                cones.circ(zt1.get(p..)?, zt2.get(p..)?, zt3.get_mut(p..)?);
+                let dc = dcomp.get_mut(p..)?;
+                cones.circ(lambda, lambda, dc);
+                axpy(one, zt3.get(p..)?, dc);
+                cones.add_identity(dc, -sigma * mu);
+                dkappa_rhs = tau * kappa + dtau * dkappa - sigma * mu;
+            } else {
+                alpha = (a * st.max_step_fraction).min(one);
+                axpy(alpha, dx, x);
+                axpy(alpha, dz, z);
+                axpy(alpha, ds, s);
+                tau += alpha * dtau;
+                kappa += alpha * dkappa;
+            }
+        }
+        last_step = alpha;
+        last_sigma = sigma;
+        if !(alpha > F::EPSILON) {
+            status = check_termination(&meas, st, true)
+                .filter(|s_| *s_ == Status::AlmostSolved)
+                .unwrap_or(Status::NumericalError);
+            iterations = iter;
+            break;
+        }
+    }
+
+    // ---- unscale into the outputs -------------------------------------------------
+    let itau = one / tau;
+    match status {
+        Status::PrimalInfeasible => {
+            // y, z scaled so that b'y + h'z = -1
+            let bz = dot(bh, z) / cscale;
+            let f = if bz != zero { -one / bz } else { one };
+            for (i, (zi, ei)) in z.iter().zip(esc).enumerate() {
+                let v = *zi * *ei / cscale * f;
+                if i < p {
+                    if let Some(o) = out.y.get_mut(i) {
+                        *o = v;
+                    }
+                } else if let Some(o) = out.z.get_mut(i - p) {
+                    *o = v;
+                }
+            }
+        }
+        Status::DualInfeasible => {
+            let qx = dot(qs, x) / cscale;
+            let f = if qx != zero { -one / qx } else { one };
+            for ((o, xi), di) in out.x.iter_mut().zip(x.iter()).zip(dsc) {
+                *o = *xi * *di * f;
+            }
+        }
+        _ => {
+            for ((o, xi), di) in out.x.iter_mut().zip(x.iter()).zip(dsc) {
+                *o = *xi * *di * itau;
+            }
+            for (i, ((zi, si), ei)) in z.iter().zip(s.iter()).zip(esc).enumerate() {
+                let zv = *zi * *ei / cscale * itau;
+                let sv = *si / *ei * itau;
+                if i < p {
+                    if let Some(o) = out.y.get_mut(i) {
+                        *o = zv;
+                    }
+                } else {
+                    if let Some(o) = out.z.get_mut(i - p) {
+                        *o = zv;
+                    }
+                    if let Some(o) = out.s.get_mut(i - p) {
+                        *o = sv;
+                    }
+                }
+            }
+        }
+    }
+    Some(Info {
+        status,
+        iterations,
+        objective: meas.pcost,
+        dual_objective: meas.dcost,
+        gap_abs: meas.gap_abs,
+        gap_rel: meas.gap_rel,
+        res_primal: meas.res_primal,
+        res_dual: meas.res_dual,
+    })
+}
+
+/// Optimality and infeasibility tests, at full or reduced tolerances.
+fn check_termination<F: Float>(
+    me: &Measures<F>,
+    st: &Settings<F>,
+    reduced: bool,
+) -> Option<Status> {
+    let (gabs, grel, feas, iabs, irel, kt) = if reduced {
+        (
+            st.reduced_tol_gap_abs,
+            st.reduced_tol_gap_rel,
+            st.reduced_tol_feas,
+            st.reduced_tol_infeas_abs,
+            st.reduced_tol_infeas_rel,
+            st.reduced_tol_ktratio,
+        )
+    } else {
+        (
+            st.tol_gap_abs,
+            st.tol_gap_rel,
+            st.tol_feas,
+            st.tol_infeas_abs,
+            st.tol_infeas_rel,
+            st.tol_ktratio,
+        )
+    };
+    let gap_ok = me.gap_abs < gabs || me.gap_rel < grel;
+    if gap_ok && me.res_primal < feas && me.res_dual < feas && me.ktratio < F::ONE / kt {
+        return Some(if reduced {
+            Status::AlmostSolved
+        } else {
+            Status::Solved
+        });
+    }
+    if reduced {
+        return None;
+    }
+    if me.ktratio > F::ONE {
+        if me.bz_n < -iabs && me.pinf < -irel * me.bz_n {
+            return Some(Status::PrimalInfeasible);
+        }
+        if me.qx_n < -iabs && me.dinf < -irel * me.qx_n {
+            return Some(Status::DualInfeasible);
+        }
+    }
+    None
 }
