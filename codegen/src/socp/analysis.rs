@@ -16,6 +16,9 @@
 //! Sparse Linear Systems*, ch. 4): Liu's elimination tree with path
 //! compression, then the row subtrees give the pattern of each row of `L`.
 
+// Index loops mirror the textbook sparse-matrix algorithms.
+#![allow(clippy::needless_range_loop)]
+
 use super::error::SocpError;
 use super::problem::{Csc, SocpProblem};
 use solver_core::conic::{ConicDims, KktPattern, NO_PARENT};

@@ -4,12 +4,15 @@
 
 mod analysis;
 mod error;
+mod host;
+mod json;
 mod problem;
 
 pub use analysis::{
     KktAnalysis, Ordering, analyze, analyze_with, elimination_tree, factor_pattern,
 };
 pub use error::SocpError;
+pub use host::HostSolver;
 pub use problem::{Csc, SocpProblem};
 
 pub mod cli;
