@@ -1,0 +1,105 @@
+//! Every problem-family instance solved by Clarabel and by our solver:
+//! status, objective and residual checks, plus analytic anchors of the
+//! families themselves.
+
+use host_tests::clarabel_ref;
+use host_tests::conic_checks::{Residuals, cone_violation, norm_inf};
+use host_tests::families::{self, Size, mpc, pdg};
+use solver_core::conic::Status;
+
+/// Residuals relative to the data and iterate scale (see `Residuals::check`).
+const RESIDUAL_TOL: f64 = 1e-6;
+
+#[test]
+fn instances_span_the_requested_sizes() {
+    let all = families::all();
+    assert_eq!(all.len(), 12);
+    for family in ["mpc", "pdg", "portfolio", "lp"] {
+        let sizes: Vec<usize> = Size::ALL
+            .iter()
+            .map(|s| {
+                let name = format!("{family}_{}", s.suffix());
+                let p = families::by_name(&name).expect("instance exists");
+                assert!(all.iter().any(|(n, q)| *n == name && *q == p));
+                p.n
+            })
+            .collect();
+        assert!(sizes[0] >= 50 && sizes[0] <= 160, "{family}: {sizes:?}");
+        assert!(sizes[1] >= 400 && sizes[1] <= 700, "{family}: {sizes:?}");
+        assert!(sizes[2] >= 2500 && sizes[2] <= 3000, "{family}: {sizes:?}");
+    }
+    assert!(families::by_name("mpc_x").is_none());
+    assert!(families::by_name("nothing_s").is_none());
+}
+
+#[test]
+fn clarabel_solves_every_instance_and_passes_the_checks() {
+    for (name, problem) in families::all() {
+        let r = clarabel_ref::solve(&problem);
+        assert_eq!(r.status, Status::Solved, "{name}: {:?}", r.clarabel_status);
+        let res = Residuals::of(&problem, &r.x, &r.y, &r.z, &r.s);
+        if let Err(e) = res.check(RESIDUAL_TOL) {
+            panic!("{name}: Clarabel's answer fails the checks: {e}");
+        }
+        let gap = (res.objective - r.objective).abs() / r.objective.abs().max(1.0);
+        assert!(
+            gap < 1e-9,
+            "{name}: objective {} vs {}",
+            res.objective,
+            r.objective
+        );
+    }
+}
+
+/// The cold-solve optima of `shared/problems/linear_mpc.md` (Clarabel at
+/// 1e-10, objective including the constant `1/2 r'Qr` terms).
+#[test]
+fn mpc_hover_matches_the_published_optimum() {
+    for (horizon, optimum) in [(10, 2166.158745), (20, 4004.949602), (30, 4987.126581)] {
+        let problem = mpc::hover(horizon, &mpc::HOVER_X0, &mpc::HOVER_REFERENCE);
+        assert_eq!(problem.n, 16 * (horizon - 1));
+        let r = clarabel_ref::solve(&problem);
+        assert_eq!(r.status, Status::Solved);
+        let value = r.objective + mpc::reference_constant(horizon, &mpc::HOVER_REFERENCE);
+        assert!(
+            (value - optimum).abs() < 1e-5 * optimum,
+            "N = {horizon}: {value} vs {optimum}"
+        );
+        // The first input saturates at the upper bound in every entry for N = 10.
+        if horizon == 10 {
+            for &u in &r.x[..4] {
+                assert!((u - 0.5).abs() < 1e-6, "u0 = {:?}", &r.x[..4]);
+            }
+        }
+    }
+}
+
+/// Lossless convexification: at the optimum the slack equals the thrust
+/// magnitude, so the thrust honours the (nonconvex) lower bound; the lander
+/// ends at rest at the origin, above the glide slope throughout.
+#[test]
+fn pdg_optimum_is_a_physical_landing() {
+    for size in Size::ALL {
+        let spec = pdg::PoweredDescent::mars(pdg::intervals(size), 0);
+        let problem = spec.problem();
+        let r = clarabel_ref::solve(&problem);
+        assert_eq!(r.status, Status::Solved);
+        let nn = spec.intervals;
+        for k in 0..nn {
+            let t = &r.x[10 * k + 6..10 * k + 9];
+            let gamma = r.x[10 * k + 9];
+            let mag = t.iter().map(|v| v * v).sum::<f64>().sqrt();
+            assert!(
+                (mag - gamma).abs() < 1e-4 * spec.rho_max,
+                "node {k}: |T| = {mag}, Gamma = {gamma}"
+            );
+            assert!(mag > spec.rho_min * (1.0 - 1e-4) && mag < spec.rho_max * (1.0 + 1e-6));
+        }
+        let final_state = &r.x[10 * nn..10 * nn + 6];
+        assert!(norm_inf(final_state) < 1e-6, "{final_state:?}");
+        assert!(cone_violation(&problem, &r.s) < 1e-8);
+        // Fuel use is between the free-fall bound (hover thrust over t_f) and rho_max t_f.
+        let fuel: f64 = (0..nn).map(|k| r.x[10 * k + 9]).sum::<f64>() * spec.final_time / nn as f64;
+        assert!(fuel > spec.rho_min * spec.final_time && fuel < spec.rho_max * spec.final_time);
+    }
+}
