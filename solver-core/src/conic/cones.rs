@@ -56,31 +56,40 @@ impl<'a> Cones<'a> {
         });
     }
 
-    /// Moves `v` into the interior: each cone block is shifted along `e`
-    /// until its smallest eigenvalue is at least one, if it was below
-    /// `sqrt(eps)`.
-    pub fn shift_to_cone<F: Float>(&self, v: &mut [F]) {
-        let thresh = F::EPSILON.sqrt();
-        if self.l > 0 {
-            let head = v.get_mut(..self.l).unwrap_or(&mut []);
-            let mut min = F::MAX;
-            for x in head.iter() {
-                min = min.min(*x);
-            }
-            if min < thresh {
-                for x in head.iter_mut() {
-                    *x += F::ONE - min;
-                }
-            }
+    /// Smallest margin (eigenvalue) over all cones and the sum of the
+    /// positive margins.
+    fn margins<F: Float>(&self, v: &[F]) -> (F, F) {
+        let mut min = F::MAX;
+        let mut pos = F::ZERO;
+        for x in v.iter().take(self.l) {
+            min = min.min(*x);
+            pos += x.max(F::ZERO);
         }
         self.for_each_soc(|_, off, q| {
-            if let Some((t, rest)) = v.get_mut(off..off + q).and_then(|b| b.split_first_mut()) {
-                let alpha = *t - norm(rest);
-                if alpha < thresh {
-                    *t += F::ONE - alpha;
-                }
+            if let Some((t, rest)) = v.get(off..off + q).and_then(|b| b.split_first()) {
+                let a = *t - norm(rest);
+                min = min.min(a);
+                pos += a.max(F::ZERO);
             }
         });
+        (min, pos)
+    }
+
+    /// Moves `v` into the interior by a common shift along `e`, so that the
+    /// smallest margin becomes at least `max(1, 0.1 * mean positive margin)`.
+    pub fn shift_to_cone<F: Float>(&self, v: &mut [F]) {
+        if self.degree() == 0 {
+            return;
+        }
+        let (min, pos) = self.margins(v);
+        let target = F::ONE.max(F::from_f64(0.1) * pos / F::from_usize(self.degree()));
+        if min <= F::ZERO {
+            // two stages, so that a large negative margin does not cancel exactly
+            self.add_identity(v, -min);
+            self.add_identity(v, target);
+        } else if min < target {
+            self.add_identity(v, target - min);
+        }
     }
 
     /// Computes the Nesterov-Todd scaling at `(s, z)` into `w` (orthant `w_i`,

@@ -39,96 +39,31 @@ fn for_each_entry<F>(m: &CscRef<'_, F>, mut f: impl FnMut(usize, usize, usize)) 
     }
 }
 
-fn clamp_scale<F: Float>(norm: F, lo: F, hi: F) -> F {
-    if !(norm > F::ZERO) || !norm.is_finite() {
-        return F::ONE;
-    }
-    (F::ONE / norm.sqrt()).max(lo).min(hi)
+/// `1/sqrt(norm)`, with zero (or non-finite) norms left unscaled, clipped so
+/// that the cumulative scaling `current * result` stays within `[lo, hi]`.
+fn ruiz_factor<F: Float>(norm: F, current: F, lo: F, hi: F) -> F {
+    let f = if norm > F::ZERO && norm.is_finite() {
+        F::ONE / norm.sqrt()
+    } else {
+        F::ONE
+    };
+    f.max(lo / current).min(hi / current)
 }
 
-/// Runs Ruiz passes in place on `sc` (which starts as a copy of the data,
-/// `D = E = 1`, `c = 1`). `dwork` (n) and `ework` (p + m) are scratch.
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn equilibrate<F: Float>(
+fn column_norms<F: Float>(
     st: &Structure<'_, F>,
-    cones: &Cones<'_>,
+    sc: &Scaled<'_, F>,
     p_rows: usize,
-    sc: &mut Scaled<'_, F>,
     dwork: &mut [F],
     ework: &mut [F],
-    passes: usize,
-    min_scaling: F,
-    max_scaling: F,
 ) {
-    let lo = min_scaling;
-    let hi = max_scaling;
-    for _ in 0..passes {
-        for v in dwork.iter_mut() {
-            *v = F::ZERO;
-        }
-        for v in ework.iter_mut() {
-            *v = F::ZERO;
-        }
-        // column norms over [P; A; G] and row norms over [A; G]
-        if let Some(p) = &st.p {
-            for_each_entry(p, |t, r, j| {
-                let v = sc.p.get(t).copied().unwrap_or(F::ZERO).abs();
-                if let Some(x) = dwork.get_mut(j) {
-                    *x = x.max(v);
-                }
-                if let Some(x) = dwork.get_mut(r) {
-                    *x = x.max(v);
-                }
-            });
-        }
-        for_each_entry(&st.a, |t, r, j| {
-            let v = sc.a.get(t).copied().unwrap_or(F::ZERO).abs();
-            if let Some(x) = dwork.get_mut(j) {
-                *x = x.max(v);
-            }
-            if let Some(x) = ework.get_mut(r) {
-                *x = x.max(v);
-            }
-        });
-        for_each_entry(&st.g, |t, r, j| {
-            let v = sc.g.get(t).copied().unwrap_or(F::ZERO).abs();
-            if let Some(x) = dwork.get_mut(j) {
-                *x = x.max(v);
-            }
-            if let Some(x) = ework.get_mut(p_rows + r) {
-                *x = x.max(v);
-            }
-        });
-        for v in dwork.iter_mut() {
-            *v = clamp_scale(*v, lo, hi);
-        }
-        for v in ework.iter_mut() {
-            *v = clamp_scale(*v, lo, hi);
-        }
-        // one scaling per second-order cone: the mean over the block
-        let mut off = p_rows + cones.l;
-        for &q in cones.soc {
-            if let Some(blk) = ework.get_mut(off..off + q) {
-                let mut mean = F::ZERO;
-                for v in blk.iter() {
-                    mean += *v;
-                }
-                mean /= F::from_usize(q.max(1));
-                for v in blk.iter_mut() {
-                    *v = mean;
-                }
-            }
-            off += q;
-        }
-        apply(st, p_rows, sc, dwork, ework);
+    for v in dwork.iter_mut() {
+        *v = F::ZERO;
     }
-    // cost scaling
-    let n = sc.q.len();
-    let mut pnorm = F::ZERO;
+    for v in ework.iter_mut() {
+        *v = F::ZERO;
+    }
     if let Some(p) = &st.p {
-        for v in dwork.iter_mut() {
-            *v = F::ZERO;
-        }
         for_each_entry(p, |t, r, j| {
             let v = sc.p.get(t).copied().unwrap_or(F::ZERO).abs();
             if let Some(x) = dwork.get_mut(j) {
@@ -138,25 +73,115 @@ pub(crate) fn equilibrate<F: Float>(
                 *x = x.max(v);
             }
         });
-        for v in dwork.iter() {
-            pnorm += *v;
+    }
+    for_each_entry(&st.a, |t, r, j| {
+        let v = sc.a.get(t).copied().unwrap_or(F::ZERO).abs();
+        if let Some(x) = dwork.get_mut(j) {
+            *x = x.max(v);
         }
-        pnorm /= F::from_usize(n.max(1));
-    }
-    let qnorm = super::linalg::norm_inf(sc.q);
-    let scale = pnorm.max(qnorm);
-    let ctmp = if scale > F::ZERO && scale.is_finite() {
-        (F::ONE / scale).max(lo).min(hi)
-    } else {
-        F::ONE
+        if let Some(x) = ework.get_mut(r) {
+            *x = x.max(v);
+        }
+    });
+    for_each_entry(&st.g, |t, r, j| {
+        let v = sc.g.get(t).copied().unwrap_or(F::ZERO).abs();
+        if let Some(x) = dwork.get_mut(j) {
+            *x = x.max(v);
+        }
+        if let Some(x) = ework.get_mut(p_rows + r) {
+            *x = x.max(v);
+        }
+    });
+}
+
+/// Mean infinity norm of the columns of the (scaled, symmetric) `P`.
+fn mean_col_norm_p<F: Float>(st: &Structure<'_, F>, sc: &Scaled<'_, F>, dwork: &mut [F]) -> F {
+    let Some(p) = &st.p else {
+        return F::ZERO;
     };
-    for v in sc.p.iter_mut() {
-        *v *= ctmp;
+    for v in dwork.iter_mut() {
+        *v = F::ZERO;
     }
-    for v in sc.q.iter_mut() {
-        *v *= ctmp;
+    for_each_entry(p, |t, r, j| {
+        let v = sc.p.get(t).copied().unwrap_or(F::ZERO).abs();
+        if let Some(x) = dwork.get_mut(j) {
+            *x = x.max(v);
+        }
+        if let Some(x) = dwork.get_mut(r) {
+            *x = x.max(v);
+        }
+    });
+    let mut sum = F::ZERO;
+    for v in dwork.iter() {
+        sum += *v;
     }
-    sc.c = ctmp;
+    sum / F::from_usize(dwork.len().max(1))
+}
+
+/// Runs Ruiz passes in place on `sc` (which starts as a copy of the data,
+/// `D = E = 1`, `c = 1`); each pass also rescales the cost. Afterwards the
+/// row scaling is made constant over each second-order cone (its mean), so
+/// the cone is preserved. `dwork` (n) and `ework` (p + m) are scratch.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn equilibrate<F: Float>(
+    st: &Structure<'_, F>,
+    cones: &Cones<'_>,
+    p_rows: usize,
+    sc: &mut Scaled<'_, F>,
+    dwork: &mut [F],
+    ework: &mut [F],
+    passes: usize,
+    lo: F,
+    hi: F,
+) {
+    for _ in 0..passes {
+        column_norms(st, sc, p_rows, dwork, ework);
+        for (v, d) in dwork.iter_mut().zip(sc.d.iter()) {
+            *v = ruiz_factor(*v, *d, lo, hi);
+        }
+        for (v, e) in ework.iter_mut().zip(sc.e.iter()) {
+            *v = ruiz_factor(*v, *e, lo, hi);
+        }
+        apply(st, p_rows, sc, dwork, ework);
+        let pnorm = mean_col_norm_p(st, sc, dwork);
+        let qnorm = super::linalg::norm_inf(sc.q);
+        if pnorm > F::ZERO && qnorm > F::ZERO && pnorm.is_finite() && qnorm.is_finite() {
+            let ctmp = (F::ONE / pnorm.max(qnorm)).max(lo / sc.c).min(hi / sc.c);
+            for v in sc.p.iter_mut() {
+                *v *= ctmp;
+            }
+            for v in sc.q.iter_mut() {
+                *v *= ctmp;
+            }
+            sc.c *= ctmp;
+        }
+    }
+    // rectify: one row scaling per second-order cone
+    let mut changed = false;
+    for v in dwork.iter_mut() {
+        *v = F::ONE;
+    }
+    for v in ework.iter_mut() {
+        *v = F::ONE;
+    }
+    let mut off = p_rows + cones.l;
+    for &q in cones.soc {
+        if let (Some(blk), Some(cur)) = (ework.get_mut(off..off + q), sc.e.get(off..off + q)) {
+            let mut mean = F::ZERO;
+            for v in cur.iter() {
+                mean += *v;
+            }
+            mean /= F::from_usize(q.max(1));
+            for (v, c) in blk.iter_mut().zip(cur) {
+                *v = mean / *c;
+            }
+            changed = true;
+        }
+        off += q;
+    }
+    if changed {
+        apply(st, p_rows, sc, dwork, ework);
+    }
 }
 
 /// Scales the data by `delta` (columns) and `eps` (rows) and accumulates

@@ -525,8 +525,10 @@ fn run<F: Float, O: ConicObserver<F>>(
         fill(px, zero);
         pmul(x, px);
         let xpx = dot(x, px);
+        fill(xt, zero);
+        atmul(z, xt);
         copy(px, rx);
-        atmul(z, rx);
+        axpy(one, xt, rx);
         axpy(tau, qs, rx);
         fill(rz, zero);
         amul(x, rz);
@@ -551,17 +553,14 @@ fn run<F: Float, O: ConicObserver<F>>(
             norm_inf_unscaled(rx, dsc) * itau / cscale / one.max(norm_q + norm_x + norm_z);
         // infeasibility measures (homogeneous in the rays)
         let zn = norm_inf_scaled(z, esc) / cscale;
-        fill(xt, zero);
-        atmul(z, xt);
         let (bz_n, pinf) = if zn > zero {
             (bz / cscale / zn, norm_inf_unscaled(xt, dsc) / cscale / zn)
         } else {
             (zero, zero)
         };
         let xn = norm_inf_scaled(x, dsc);
-        fill(zt3, zero);
-        amul(x, zt3);
-        axpy(one, s, zt3);
+        copy(rz, zt3);
+        axpy(tau, bh, zt3);
         let (qx_n, dinf) = if xn > zero {
             let pxn = norm_inf_unscaled(px, dsc) / cscale;
             let axs = norm_inf_unscaled(zt3, esc);
