@@ -628,12 +628,11 @@ mod tests {
         let slot_of = |r: usize, c: usize| {
             let (a, b) = (pat.iperm[r], pat.iperm[c]);
             let (lo, hi) = (a.min(b), a.max(b));
-            let s = pat.kkt_colptr[hi]
+            pat.kkt_colptr[hi]
                 + pat.kkt_rowval[pat.kkt_colptr[hi]..pat.kkt_colptr[hi + 1]]
                     .iter()
                     .position(|&x| x == lo)
-                    .unwrap();
-            s
+                    .unwrap()
         };
         if let Some(pu) = &prob.p_upper {
             for j in 0..n {

@@ -3,6 +3,7 @@
 //! the same `solver-core` runtime, and the emitter of fixed-pattern crates.
 
 mod analysis;
+mod emit;
 mod error;
 mod host;
 mod json;
@@ -10,6 +11,10 @@ mod problem;
 
 pub use analysis::{
     KktAnalysis, Ordering, analyze, analyze_with, elimination_tree, factor_pattern,
+};
+pub use emit::{
+    CrateFile, EmitOptions, GENERATOR_VERSION, Scalar, emit_crate, emit_lib, relative_path,
+    storage_bytes, structural_hash, write_crate,
 };
 pub use error::SocpError;
 pub use host::HostSolver;
