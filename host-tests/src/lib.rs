@@ -4,3 +4,4 @@
 pub mod clarabel_ref;
 pub mod conic_checks;
 pub mod families;
+pub mod interp_dual;

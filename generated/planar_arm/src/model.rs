@@ -1,0 +1,661 @@
+//!Model of `planar_arm`: 8 states, 3 controls, 15 nodes.
+#![allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::unreadable_literal
+)]
+#![allow(clippy::neg_multiply, clippy::identity_op, clippy::too_many_lines)]
+use ::solver_core::Float;
+/// Scalar type of this model.
+pub type Real = f64;
+/// Lowered state dimension (user states, then CTCS and running-cost states).
+pub const NX: usize = 8;
+/// Control dimension.
+pub const NU: usize = 3;
+/// Number of nodes.
+pub const NODES: usize = 15;
+///Components of `q` in the state vector.
+pub const STATE_Q: core::ops::Range<usize> = 0..3;
+///Components of `dq` in the state vector.
+pub const STATE_DQ: core::ops::Range<usize> = 3..6;
+///Components of `ctcs_path` in the state vector.
+pub const STATE_CTCS_PATH: core::ops::Range<usize> = 6..7;
+///Components of `running_cost` in the state vector.
+pub const STATE_RUNNING_COST: core::ops::Range<usize> = 7..8;
+///Components of `tau` in the control vector.
+pub const CONTROL_TAU: core::ops::Range<usize> = 0..3;
+/// Runtime parameters: change them without regenerating.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Params {
+    ///Runtime parameter `target`.
+    pub target: [Real; 2],
+    ///Runtime parameter `floor`.
+    pub floor: Real,
+}
+impl Params {
+    /// The values written in the problem description.
+    pub const DEFAULT: Params = Params {
+        target: [1.2, 1.0],
+        floor: -0.5,
+    };
+}
+impl Default for Params {
+    fn default() -> Self {
+        Self::DEFAULT
+    }
+}
+/// Control interpolation within an interval.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Hold {
+    /// First-order hold.
+    Foh,
+    /// Zero-order hold.
+    Zoh,
+}
+/// Solver settings written in the problem description.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Settings {
+    /// Control hold.
+    pub discretization: Hold,
+    /// RK4 substeps per interval.
+    pub substeps: usize,
+    /// Iteration limit.
+    pub max_iterations: usize,
+    /// Trust-region weight.
+    pub trust_region_weight: Real,
+    /// Virtual-control weight.
+    pub virtual_control_weight: Real,
+    /// Virtual-buffer weight.
+    pub virtual_buffer_weight: Real,
+    /// Objective weight.
+    pub cost_weight: Real,
+    /// Convergence tolerance on the trust-region step.
+    pub tol_trust_region: Real,
+    /// Convergence tolerance on the virtual control.
+    pub tol_virtual_control: Real,
+    /// Convergence tolerance on the virtual buffers.
+    pub tol_virtual_buffer: Real,
+    /// Allowed increment of each CTCS state per interval.
+    pub ctcs_tolerance: Real,
+    /// Growth and shrink factor of the adaptive trust-region weight.
+    pub trust_region_factor: Real,
+    /// Largest ratio of the adapted to the initial weight.
+    pub max_weight_scaling: Real,
+}
+/// Settings of this model.
+pub const SETTINGS: Settings = Settings {
+    discretization: Hold::Foh,
+    substeps: 10,
+    max_iterations: 200,
+    trust_region_weight: 0.1,
+    virtual_control_weight: 1.0,
+    virtual_buffer_weight: 1.0,
+    cost_weight: 0.01,
+    tol_trust_region: 0.0001,
+    tol_virtual_control: 1e-8,
+    tol_virtual_buffer: 0.0001,
+    ctcs_tolerance: 0.0001,
+    trust_region_factor: 2.0,
+    max_weight_scaling: 100.0,
+};
+/// Final time.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum FinalTime {
+    /// Fixed final time.
+    Fixed(Real),
+    /// Free final time within bounds.
+    Free {
+        /// Lower bound.
+        lower: Real,
+        /// Upper bound.
+        upper: Real,
+        /// Initial guess.
+        guess: Real,
+    },
+}
+/// Final time of this model.
+pub const FINAL_TIME: FinalTime = FinalTime::Fixed(3.0);
+/// Bounds of the time-dilation factor `s`.
+pub const DILATION_BOUNDS: (Real, Real) = (3.0, 3.0);
+/// Lower state bounds (`None`: inactive).
+pub const STATE_LOWER: [Option<Real>; NX] = [
+    Some(-3.141592653589793),
+    Some(-3.141592653589793),
+    Some(-3.141592653589793),
+    Some(-5.0),
+    Some(-5.0),
+    Some(-5.0),
+    None,
+    None,
+];
+/// Upper state bounds (`None`: inactive).
+pub const STATE_UPPER: [Option<Real>; NX] = [
+    Some(3.141592653589793),
+    Some(3.141592653589793),
+    Some(3.141592653589793),
+    Some(5.0),
+    Some(5.0),
+    Some(5.0),
+    None,
+    None,
+];
+/// Lower control bounds (`None`: inactive).
+pub const CONTROL_LOWER: [Option<Real>; NU] = [Some(-50.0), Some(-50.0), Some(-50.0)];
+/// Upper control bounds (`None`: inactive).
+pub const CONTROL_UPPER: [Option<Real>; NU] = [Some(50.0), Some(50.0), Some(50.0)];
+/// Fixed initial state components (`None`: free).
+pub const INITIAL_STATE: [Option<Real>; NX] = [
+    Some(-1.5),
+    Some(0.5),
+    Some(0.2),
+    Some(0.0),
+    Some(0.0),
+    Some(0.0),
+    Some(0.0),
+    Some(0.0),
+];
+/// Fixed final state components (`None`: free).
+pub const FINAL_STATE: [Option<Real>; NX] = [
+    None,
+    None,
+    None,
+    Some(0.0),
+    Some(0.0),
+    Some(0.0),
+    None,
+    None,
+];
+/// State guess at every node.
+pub const STATE_GUESS: [[Real; NX]; NODES] = [
+    [-1.5, 0.5, 0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [-1.5, 0.5, 0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [-1.5, 0.5, 0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [-1.5, 0.5, 0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [-1.5, 0.5, 0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [-1.5, 0.5, 0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [-1.5, 0.5, 0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [-1.5, 0.5, 0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [-1.5, 0.5, 0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [-1.5, 0.5, 0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [-1.5, 0.5, 0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [-1.5, 0.5, 0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [-1.5, 0.5, 0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [-1.5, 0.5, 0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [-1.5, 0.5, 0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
+];
+/// Control guess at every node.
+pub const CONTROL_GUESS: [[Real; NU]; NODES] = [
+    [0.0, 0.0, 0.0],
+    [0.0, 0.0, 0.0],
+    [0.0, 0.0, 0.0],
+    [0.0, 0.0, 0.0],
+    [0.0, 0.0, 0.0],
+    [0.0, 0.0, 0.0],
+    [0.0, 0.0, 0.0],
+    [0.0, 0.0, 0.0],
+    [0.0, 0.0, 0.0],
+    [0.0, 0.0, 0.0],
+    [0.0, 0.0, 0.0],
+    [0.0, 0.0, 0.0],
+    [0.0, 0.0, 0.0],
+    [0.0, 0.0, 0.0],
+    [0.0, 0.0, 0.0],
+];
+/// Objective: (state component, weight) at the last node.
+pub const OBJECTIVE_FINAL_STATE: [(usize, Real); 1] = [(7, 1.0)];
+/// Objective: weight of the final time.
+pub const OBJECTIVE_TIME: Real = 0.0;
+/// CTCS integral states (each with `y(0) = 0`).
+pub const CTCS_STATES: [usize; 1] = [6];
+/// Nonzeros of `df/dx`.
+pub const A_NNZ: usize = 18;
+/// Nonzeros of `df/du`.
+pub const B_NNZ: usize = 6;
+///Row of each entry of `df/dx`.
+pub const A_ROWS: [usize; 18] = [0, 1, 2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 6, 6, 6];
+///Column of each entry of `df/dx`.
+pub const A_COLS: [usize; 18] = [3, 4, 5, 0, 1, 2, 3, 0, 1, 2, 4, 0, 1, 2, 5, 0, 1, 2];
+///Row of each entry of `df/du`.
+pub const B_ROWS: [usize; 6] = [3, 4, 5, 7, 7, 7];
+///Column of each entry of `df/du`.
+pub const B_COLS: [usize; 6] = [0, 1, 2, 0, 1, 2];
+/// The dilated dynamics `f = s * f(x, u, p)` (derivative with respect to normalized time).
+pub fn dynamics(
+    x: &[Real; NX],
+    u: &[Real; NU],
+    s: Real,
+    p: &Params,
+    f: &mut [Real; NX],
+) {
+    let t0: Real = x[3] * s;
+    let t1: Real = x[4] * s;
+    let t2: Real = x[5] * s;
+    let t3: Real = x[0] + x[1];
+    let t4: Real = x[2] + t3;
+    let t5: Real = Float::cos(t4);
+    let t6: Real = 0.5 * t5;
+    let t7: Real = Float::cos(x[0]);
+    let t8: Real = 3.0 * t7;
+    let t9: Real = Float::cos(t3);
+    let t10: Real = 1.6 * t9;
+    let t11: Real = t8 + t10;
+    let t12: Real = t6 + t11;
+    let t13: Real = 9.81 * t12;
+    let t14: Real = u[0] - t13;
+    let t15: Real = 0.1 * x[3];
+    let t16: Real = t14 - t15;
+    let t17: Real = t16 * s;
+    let t18: Real = t6 + t10;
+    let t19: Real = 9.81 * t18;
+    let t20: Real = u[1] - t19;
+    let t21: Real = 0.1 * x[4];
+    let t22: Real = t20 - t21;
+    let t23: Real = t22 * s;
+    let t24: Real = 9.81 * t6;
+    let t25: Real = u[2] - t24;
+    let t26: Real = 0.1 * x[5];
+    let t27: Real = t25 - t26;
+    let t28: Real = t27 * s;
+    let t29: Real = Float::sin(x[0]);
+    let t30: Real = Float::sin(t3);
+    let t31: Real = 0.8 * t30;
+    let t32: Real = t29 + t31;
+    let t33: Real = Float::sin(t4);
+    let t34: Real = 0.5 * t33;
+    let t35: Real = t32 + t34;
+    let t36: Real = p.floor - t35;
+    let t37: Real = Float::max(0.0, t36);
+    let t38: Real = t37 * t37;
+    let t39: Real = t38 * s;
+    let t40: Real = u[2] * u[2];
+    let t41: Real = u[0] * u[0];
+    let t42: Real = u[1] * u[1];
+    let t43: Real = t41 + t42;
+    let t44: Real = t40 + t43;
+    let t45: Real = 0.001 * t44;
+    let t46: Real = t45 * s;
+    f[0] = t0;
+    f[1] = t1;
+    f[2] = t2;
+    f[3] = t17;
+    f[4] = t23;
+    f[5] = t28;
+    f[6] = t39;
+    f[7] = t46;
+}
+/// The dilated dynamics with its exact Jacobians: `a = df/dx` (entries at
+/// `A_ROWS[k], A_COLS[k]`), `b = df/du` (at `B_ROWS`, `B_COLS`) and the
+/// dilation column `ds = df/ds`.
+#[allow(clippy::too_many_arguments)]
+pub fn dynamics_jacobians(
+    x: &[Real; NX],
+    u: &[Real; NU],
+    s: Real,
+    p: &Params,
+    f: &mut [Real; NX],
+    a: &mut [Real; A_NNZ],
+    b: &mut [Real; B_NNZ],
+    ds: &mut [Real; NX],
+) {
+    let t0: Real = x[3] * s;
+    let t1: Real = x[4] * s;
+    let t2: Real = x[5] * s;
+    let t3: Real = x[0] + x[1];
+    let t4: Real = x[2] + t3;
+    let t5: Real = Float::cos(t4);
+    let t6: Real = 0.5 * t5;
+    let t7: Real = Float::cos(x[0]);
+    let t8: Real = 3.0 * t7;
+    let t9: Real = Float::cos(t3);
+    let t10: Real = 1.6 * t9;
+    let t11: Real = t8 + t10;
+    let t12: Real = t6 + t11;
+    let t13: Real = 9.81 * t12;
+    let t14: Real = u[0] - t13;
+    let t15: Real = 0.1 * x[3];
+    let t16: Real = t14 - t15;
+    let t17: Real = t16 * s;
+    let t18: Real = t6 + t10;
+    let t19: Real = 9.81 * t18;
+    let t20: Real = u[1] - t19;
+    let t21: Real = 0.1 * x[4];
+    let t22: Real = t20 - t21;
+    let t23: Real = t22 * s;
+    let t24: Real = 9.81 * t6;
+    let t25: Real = u[2] - t24;
+    let t26: Real = 0.1 * x[5];
+    let t27: Real = t25 - t26;
+    let t28: Real = t27 * s;
+    let t29: Real = Float::sin(x[0]);
+    let t30: Real = Float::sin(t3);
+    let t31: Real = 0.8 * t30;
+    let t32: Real = t29 + t31;
+    let t33: Real = Float::sin(t4);
+    let t34: Real = 0.5 * t33;
+    let t35: Real = t32 + t34;
+    let t36: Real = p.floor - t35;
+    let t37: Real = Float::max(0.0, t36);
+    let t38: Real = t37 * t37;
+    let t39: Real = t38 * s;
+    let t40: Real = u[2] * u[2];
+    let t41: Real = u[0] * u[0];
+    let t42: Real = u[1] * u[1];
+    let t43: Real = t41 + t42;
+    let t44: Real = t40 + t43;
+    let t45: Real = 0.001 * t44;
+    let t46: Real = t45 * s;
+    let t47: Real = 3.0 * t29;
+    let t48: Real = -t47;
+    let t49: Real = 1.6 * t30;
+    let t50: Real = t48 - t49;
+    let t51: Real = t50 - t34;
+    let t52: Real = 9.81 * t51;
+    let t53: Real = s * t52;
+    let t54: Real = -t53;
+    let t55: Real = -t34;
+    let t56: Real = t55 - t49;
+    let t57: Real = 9.81 * t56;
+    let t58: Real = s * t57;
+    let t59: Real = -t58;
+    let t60: Real = 9.81 * t34;
+    let t61: Real = s * t60;
+    let t62: Real = (-0.1) * s;
+    let t63: Real = 0.8 * t9;
+    let t64: Real = t7 + t63;
+    let t65: Real = t64 + t6;
+    let t66: Real = if t36 > 0.0 { 1.0 } else { 0.0 };
+    let t67: Real = t65 * t66;
+    let t68: Real = 2.0 * t37;
+    let t69: Real = t67 * t68;
+    let t70: Real = s * t69;
+    let t71: Real = -t70;
+    let t72: Real = t63 + t6;
+    let t73: Real = t66 * t72;
+    let t74: Real = t68 * t73;
+    let t75: Real = s * t74;
+    let t76: Real = -t75;
+    let t77: Real = t6 * t66;
+    let t78: Real = t68 * t77;
+    let t79: Real = s * t78;
+    let t80: Real = -t79;
+    let t81: Real = 2.0 * u[0];
+    let t82: Real = 0.001 * t81;
+    let t83: Real = s * t82;
+    let t84: Real = 2.0 * u[1];
+    let t85: Real = 0.001 * t84;
+    let t86: Real = s * t85;
+    let t87: Real = 2.0 * u[2];
+    let t88: Real = 0.001 * t87;
+    let t89: Real = s * t88;
+    f[0] = t0;
+    f[1] = t1;
+    f[2] = t2;
+    f[3] = t17;
+    f[4] = t23;
+    f[5] = t28;
+    f[6] = t39;
+    f[7] = t46;
+    a[0] = s;
+    a[1] = s;
+    a[2] = s;
+    a[3] = t54;
+    a[4] = t59;
+    a[5] = t61;
+    a[6] = t62;
+    a[7] = t59;
+    a[8] = t59;
+    a[9] = t61;
+    a[10] = t62;
+    a[11] = t61;
+    a[12] = t61;
+    a[13] = t61;
+    a[14] = t62;
+    a[15] = t71;
+    a[16] = t76;
+    a[17] = t80;
+    b[0] = s;
+    b[1] = s;
+    b[2] = s;
+    b[3] = t83;
+    b[4] = t86;
+    b[5] = t89;
+    ds[0] = x[3];
+    ds[1] = x[4];
+    ds[2] = x[5];
+    ds[3] = t16;
+    ds[4] = t22;
+    ds[5] = t27;
+    ds[6] = t38;
+    ds[7] = t45;
+}
+/// How a constraint enters the convex subproblem.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ConstraintClass {
+    /// Affine or a norm cone of affine maps: kept exactly.
+    Convex,
+    /// A norm cone of a nonlinear map: only the map is linearized.
+    ConvexOverNonlinear,
+    /// Linearized with a penalized virtual buffer.
+    Nonconvex,
+}
+/// Norm of a cone constraint.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Norm {
+    /// 1-norm.
+    One,
+    /// Euclidean norm.
+    Two,
+    /// Infinity norm.
+    Inf,
+}
+/// Meaning of a constraint map `c`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ConstraintForm {
+    /// Every row `c_i <= 0`.
+    NonPositive,
+    /// Every row `c_i == 0`.
+    Zero,
+    /// `norm(c[1..]) <= c[0]`.
+    Cone(Norm),
+}
+/// Description of one nodal constraint.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ConstraintInfo {
+    /// Name (its functions are `constraint_<name>` and `constraint_<name>_jacobian`).
+    pub name: &'static str,
+    /// Class.
+    pub class: ConstraintClass,
+    /// Form.
+    pub form: ConstraintForm,
+    /// Rows of the map.
+    pub rows: usize,
+    /// Length of the parameter array it runs over (1 without a loop).
+    pub count: usize,
+    /// (node, array element) pairs where it holds.
+    pub at: &'static [(usize, usize)],
+}
+/// Every nodal constraint.
+pub const CONSTRAINTS: [ConstraintInfo; 2] = [
+    ConstraintInfo {
+        name: "reach",
+        class: ConstraintClass::Nonconvex,
+        form: ConstraintForm::Zero,
+        rows: 2,
+        count: 1,
+        at: &[(14, 0)],
+    },
+    ConstraintInfo {
+        name: "elbow",
+        class: ConstraintClass::Nonconvex,
+        form: ConstraintForm::NonPositive,
+        rows: 1,
+        count: 1,
+        at: &[
+            (0, 0),
+            (1, 0),
+            (2, 0),
+            (3, 0),
+            (4, 0),
+            (5, 0),
+            (6, 0),
+            (7, 0),
+            (8, 0),
+            (9, 0),
+            (10, 0),
+            (11, 0),
+            (12, 0),
+            (13, 0),
+            (14, 0),
+        ],
+    },
+];
+///Rows of the constraint map.
+pub const REACH_ROWS: usize = 2;
+///Nonzeros of the state Jacobian.
+pub const REACH_JX_NNZ: usize = 6;
+///Nonzeros of the control Jacobian.
+pub const REACH_JU_NNZ: usize = 0;
+///Row of each entry of the state Jacobian.
+pub const REACH_JX_ROWS: [usize; 6] = [0, 0, 0, 1, 1, 1];
+///Column of each entry of the state Jacobian.
+pub const REACH_JX_COLS: [usize; 6] = [0, 1, 2, 0, 1, 2];
+///Row of each entry of the control Jacobian.
+pub const REACH_JU_ROWS: [usize; 0] = [];
+///Column of each entry of the control Jacobian.
+pub const REACH_JU_COLS: [usize; 0] = [];
+///Map `c` of constraint `reach` at loop element `i`; false when `i` is out of range.
+pub fn constraint_reach(
+    x: &[Real; NX],
+    u: &[Real; NU],
+    p: &Params,
+    i: usize,
+    c: &mut [Real; REACH_ROWS],
+) -> bool {
+    let _ = u;
+    let _ = i;
+    let t0: Real = Float::cos(x[0]);
+    let t1: Real = x[0] + x[1];
+    let t2: Real = Float::cos(t1);
+    let t3: Real = 0.8 * t2;
+    let t4: Real = t0 + t3;
+    let t5: Real = x[2] + t1;
+    let t6: Real = Float::cos(t5);
+    let t7: Real = 0.5 * t6;
+    let t8: Real = t4 + t7;
+    let t9: Real = t8 - p.target[0];
+    let t10: Real = Float::sin(x[0]);
+    let t11: Real = Float::sin(t1);
+    let t12: Real = 0.8 * t11;
+    let t13: Real = t10 + t12;
+    let t14: Real = Float::sin(t5);
+    let t15: Real = 0.5 * t14;
+    let t16: Real = t13 + t15;
+    let t17: Real = t16 - p.target[1];
+    c[0] = t9;
+    c[1] = t17;
+    true
+}
+///Map of constraint `reach` and its sparse Jacobians; false when `i` is out of range.
+#[allow(clippy::too_many_arguments)]
+pub fn constraint_reach_jacobian(
+    x: &[Real; NX],
+    u: &[Real; NU],
+    p: &Params,
+    i: usize,
+    c: &mut [Real; REACH_ROWS],
+    jx: &mut [Real; REACH_JX_NNZ],
+    ju: &mut [Real; REACH_JU_NNZ],
+) -> bool {
+    let _ = u;
+    let _ = i;
+    let _ = ju;
+    let t0: Real = Float::cos(x[0]);
+    let t1: Real = x[0] + x[1];
+    let t2: Real = Float::cos(t1);
+    let t3: Real = 0.8 * t2;
+    let t4: Real = t0 + t3;
+    let t5: Real = x[2] + t1;
+    let t6: Real = Float::cos(t5);
+    let t7: Real = 0.5 * t6;
+    let t8: Real = t4 + t7;
+    let t9: Real = t8 - p.target[0];
+    let t10: Real = Float::sin(x[0]);
+    let t11: Real = Float::sin(t1);
+    let t12: Real = 0.8 * t11;
+    let t13: Real = t10 + t12;
+    let t14: Real = Float::sin(t5);
+    let t15: Real = 0.5 * t14;
+    let t16: Real = t13 + t15;
+    let t17: Real = t16 - p.target[1];
+    let t18: Real = -t10;
+    let t19: Real = t18 - t12;
+    let t20: Real = t19 - t15;
+    let t21: Real = -t12;
+    let t22: Real = t21 - t15;
+    let t23: Real = -t15;
+    let t24: Real = t3 + t7;
+    c[0] = t9;
+    c[1] = t17;
+    jx[0] = t20;
+    jx[1] = t22;
+    jx[2] = t23;
+    jx[3] = t8;
+    jx[4] = t24;
+    jx[5] = t7;
+    true
+}
+///Rows of the constraint map.
+pub const ELBOW_ROWS: usize = 1;
+///Nonzeros of the state Jacobian.
+pub const ELBOW_JX_NNZ: usize = 1;
+///Nonzeros of the control Jacobian.
+pub const ELBOW_JU_NNZ: usize = 0;
+///Row of each entry of the state Jacobian.
+pub const ELBOW_JX_ROWS: [usize; 1] = [0];
+///Column of each entry of the state Jacobian.
+pub const ELBOW_JX_COLS: [usize; 1] = [1];
+///Row of each entry of the control Jacobian.
+pub const ELBOW_JU_ROWS: [usize; 0] = [];
+///Column of each entry of the control Jacobian.
+pub const ELBOW_JU_COLS: [usize; 0] = [];
+///Map `c` of constraint `elbow` at loop element `i`; false when `i` is out of range.
+pub fn constraint_elbow(
+    x: &[Real; NX],
+    u: &[Real; NU],
+    p: &Params,
+    i: usize,
+    c: &mut [Real; ELBOW_ROWS],
+) -> bool {
+    let _ = u;
+    let _ = p;
+    let _ = i;
+    let t0: Real = Float::sin(x[1]);
+    let t1: Real = Float::cos(x[1]);
+    let t2: Real = Float::atan2(t0, t1);
+    let t3: Real = t2 - 2.5;
+    c[0] = t3;
+    true
+}
+///Map of constraint `elbow` and its sparse Jacobians; false when `i` is out of range.
+#[allow(clippy::too_many_arguments)]
+pub fn constraint_elbow_jacobian(
+    x: &[Real; NX],
+    u: &[Real; NU],
+    p: &Params,
+    i: usize,
+    c: &mut [Real; ELBOW_ROWS],
+    jx: &mut [Real; ELBOW_JX_NNZ],
+    ju: &mut [Real; ELBOW_JU_NNZ],
+) -> bool {
+    let _ = u;
+    let _ = p;
+    let _ = i;
+    let _ = ju;
+    let t0: Real = Float::sin(x[1]);
+    let t1: Real = Float::cos(x[1]);
+    let t2: Real = Float::atan2(t0, t1);
+    let t3: Real = t2 - 2.5;
+    c[0] = t3;
+    jx[0] = 1.0;
+    true
+}

@@ -1,0 +1,542 @@
+//!Model of `rocket_descent`: 8 states, 3 controls, 10 nodes.
+#![allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::unreadable_literal
+)]
+#![allow(clippy::neg_multiply, clippy::identity_op, clippy::too_many_lines)]
+use ::solver_core::Float;
+/// Scalar type of this model.
+pub type Real = f64;
+/// Lowered state dimension (user states, then CTCS and running-cost states).
+pub const NX: usize = 8;
+/// Control dimension.
+pub const NU: usize = 3;
+/// Number of nodes.
+pub const NODES: usize = 10;
+///Components of `p` in the state vector.
+pub const STATE_P: core::ops::Range<usize> = 0..3;
+///Components of `v` in the state vector.
+pub const STATE_V: core::ops::Range<usize> = 3..6;
+///Components of `mass` in the state vector.
+pub const STATE_MASS: core::ops::Range<usize> = 6..7;
+///Components of `ctcs_path` in the state vector.
+pub const STATE_CTCS_PATH: core::ops::Range<usize> = 7..8;
+///Components of `thrust` in the control vector.
+pub const CONTROL_THRUST: core::ops::Range<usize> = 0..3;
+/// Runtime parameters: change them without regenerating.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Params {}
+impl Params {
+    /// The values written in the problem description.
+    pub const DEFAULT: Params = Params {};
+}
+impl Default for Params {
+    fn default() -> Self {
+        Self::DEFAULT
+    }
+}
+/// Control interpolation within an interval.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Hold {
+    /// First-order hold.
+    Foh,
+    /// Zero-order hold.
+    Zoh,
+}
+/// Solver settings written in the problem description.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Settings {
+    /// Control hold.
+    pub discretization: Hold,
+    /// RK4 substeps per interval.
+    pub substeps: usize,
+    /// Iteration limit.
+    pub max_iterations: usize,
+    /// Trust-region weight.
+    pub trust_region_weight: Real,
+    /// Virtual-control weight.
+    pub virtual_control_weight: Real,
+    /// Virtual-buffer weight.
+    pub virtual_buffer_weight: Real,
+    /// Objective weight.
+    pub cost_weight: Real,
+    /// Convergence tolerance on the trust-region step.
+    pub tol_trust_region: Real,
+    /// Convergence tolerance on the virtual control.
+    pub tol_virtual_control: Real,
+    /// Convergence tolerance on the virtual buffers.
+    pub tol_virtual_buffer: Real,
+    /// Allowed increment of each CTCS state per interval.
+    pub ctcs_tolerance: Real,
+    /// Growth and shrink factor of the adaptive trust-region weight.
+    pub trust_region_factor: Real,
+    /// Largest ratio of the adapted to the initial weight.
+    pub max_weight_scaling: Real,
+}
+/// Settings of this model.
+pub const SETTINGS: Settings = Settings {
+    discretization: Hold::Zoh,
+    substeps: 10,
+    max_iterations: 200,
+    trust_region_weight: 0.1,
+    virtual_control_weight: 1.0,
+    virtual_buffer_weight: 1.0,
+    cost_weight: 0.01,
+    tol_trust_region: 0.0001,
+    tol_virtual_control: 1e-8,
+    tol_virtual_buffer: 0.0001,
+    ctcs_tolerance: 0.0001,
+    trust_region_factor: 2.0,
+    max_weight_scaling: 100.0,
+};
+/// Final time.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum FinalTime {
+    /// Fixed final time.
+    Fixed(Real),
+    /// Free final time within bounds.
+    Free {
+        /// Lower bound.
+        lower: Real,
+        /// Upper bound.
+        upper: Real,
+        /// Initial guess.
+        guess: Real,
+    },
+}
+/// Final time of this model.
+pub const FINAL_TIME: FinalTime = FinalTime::Free {
+    lower: 0.0,
+    upper: 100.0,
+    guess: 95.0,
+};
+/// Bounds of the time-dilation factor `s`.
+pub const DILATION_BOUNDS: (Real, Real) = (0.1, 100.0);
+/// Lower state bounds (`None`: inactive).
+pub const STATE_LOWER: [Option<Real>; NX] = [
+    Some(-3000.0),
+    Some(-3000.0),
+    Some(0.0),
+    Some(-138.89),
+    Some(-138.89),
+    Some(-138.89),
+    Some(1505.0),
+    None,
+];
+/// Upper state bounds (`None`: inactive).
+pub const STATE_UPPER: [Option<Real>; NX] = [
+    Some(3000.0),
+    Some(3000.0),
+    Some(3000.0),
+    Some(138.89),
+    Some(138.89),
+    Some(138.89),
+    Some(1905.0),
+    None,
+];
+/// Lower control bounds (`None`: inactive).
+pub const CONTROL_LOWER: [Option<Real>; NU] = [
+    Some(-18600.0),
+    Some(-18600.0),
+    Some(-18600.0),
+];
+/// Upper control bounds (`None`: inactive).
+pub const CONTROL_UPPER: [Option<Real>; NU] = [
+    Some(18600.0),
+    Some(18600.0),
+    Some(18600.0),
+];
+/// Fixed initial state components (`None`: free).
+pub const INITIAL_STATE: [Option<Real>; NX] = [
+    Some(2000.0),
+    Some(0.0),
+    Some(1500.0),
+    Some(80.0),
+    Some(30.0),
+    Some(-75.0),
+    Some(1905.0),
+    Some(0.0),
+];
+/// Fixed final state components (`None`: free).
+pub const FINAL_STATE: [Option<Real>; NX] = [
+    Some(0.0),
+    Some(0.0),
+    Some(0.0),
+    Some(0.0),
+    Some(0.0),
+    Some(0.0),
+    None,
+    None,
+];
+/// State guess at every node.
+pub const STATE_GUESS: [[Real; NX]; NODES] = [
+    [2000.0, 0.0, 1500.0, 80.0, 30.0, -75.0, 1905.0, 0.0],
+    [
+        1777.7777777777778,
+        0.0,
+        1333.3333333333333,
+        71.11111111111111,
+        26.666666666666668,
+        -66.66666666666667,
+        1905.0,
+        0.0,
+    ],
+    [
+        1555.5555555555557,
+        0.0,
+        1166.6666666666667,
+        62.22222222222222,
+        23.333333333333336,
+        -58.333333333333336,
+        1905.0,
+        0.0,
+    ],
+    [1333.3333333333335, 0.0, 1000.0, 53.333333333333336, 20.0, -50.0, 1905.0, 0.0],
+    [
+        1111.1111111111113,
+        0.0,
+        833.3333333333334,
+        44.44444444444444,
+        16.666666666666668,
+        -41.66666666666667,
+        1905.0,
+        0.0,
+    ],
+    [
+        888.8888888888889,
+        0.0,
+        666.6666666666666,
+        35.55555555555556,
+        13.333333333333332,
+        -33.33333333333333,
+        1905.0,
+        0.0,
+    ],
+    [666.6666666666667, 0.0, 500.0, 26.66666666666667, 10.0, -25.0, 1905.0, 0.0],
+    [
+        444.44444444444434,
+        0.0,
+        333.33333333333326,
+        17.77777777777778,
+        6.666666666666668,
+        -16.666666666666664,
+        1905.0,
+        0.0,
+    ],
+    [
+        222.2222222222224,
+        0.0,
+        166.66666666666674,
+        8.888888888888886,
+        3.3333333333333357,
+        -8.333333333333343,
+        1905.0,
+        0.0,
+    ],
+    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1905.0, 0.0],
+];
+/// Control guess at every node.
+pub const CONTROL_GUESS: [[Real; NU]; NODES] = [
+    [0.0, 0.0, 7070.0],
+    [0.0, 0.0, 7070.0],
+    [0.0, 0.0, 7070.0],
+    [0.0, 0.0, 7070.0],
+    [0.0, 0.0, 7070.0],
+    [0.0, 0.0, 7070.0],
+    [0.0, 0.0, 7070.0],
+    [0.0, 0.0, 7070.0],
+    [0.0, 0.0, 7070.0],
+    [0.0, 0.0, 7070.0],
+];
+/// Objective: (state component, weight) at the last node.
+pub const OBJECTIVE_FINAL_STATE: [(usize, Real); 1] = [(6, -1.0)];
+/// Objective: weight of the final time.
+pub const OBJECTIVE_TIME: Real = 0.0;
+/// CTCS integral states (each with `y(0) = 0`).
+pub const CTCS_STATES: [usize; 1] = [7];
+/// Nonzeros of `df/dx`.
+pub const A_NNZ: usize = 9;
+/// Nonzeros of `df/du`.
+pub const B_NNZ: usize = 9;
+///Row of each entry of `df/dx`.
+pub const A_ROWS: [usize; 9] = [0, 1, 2, 3, 4, 5, 7, 7, 7];
+///Column of each entry of `df/dx`.
+pub const A_COLS: [usize; 9] = [3, 4, 5, 6, 6, 6, 0, 1, 2];
+///Row of each entry of `df/du`.
+pub const B_ROWS: [usize; 9] = [3, 4, 5, 6, 6, 6, 7, 7, 7];
+///Column of each entry of `df/du`.
+pub const B_COLS: [usize; 9] = [0, 1, 2, 0, 1, 2, 0, 1, 2];
+/// The dilated dynamics `f = s * f(x, u, p)` (derivative with respect to normalized time).
+pub fn dynamics(
+    x: &[Real; NX],
+    u: &[Real; NU],
+    s: Real,
+    p: &Params,
+    f: &mut [Real; NX],
+) {
+    let _ = p;
+    let t0: Real = x[3] * s;
+    let t1: Real = x[4] * s;
+    let t2: Real = x[5] * s;
+    let t3: Real = u[0] / x[6];
+    let t4: Real = t3 * s;
+    let t5: Real = u[1] / x[6];
+    let t6: Real = t5 * s;
+    let t7: Real = u[2] / x[6];
+    let t8: Real = (-3.7114) + t7;
+    let t9: Real = t8 * s;
+    let t10: Real = u[2] * u[2];
+    let t11: Real = u[0] * u[0];
+    let t12: Real = u[1] * u[1];
+    let t13: Real = t11 + t12;
+    let t14: Real = t10 + t13;
+    let t15: Real = Float::sqrt(t14);
+    let t16: Real = (-0.0005086281851441083) * t15;
+    let t17: Real = t16 * s;
+    let t18: Real = x[0] * x[0];
+    let t19: Real = x[1] * x[1];
+    let t20: Real = t18 + t19;
+    let t21: Real = Float::sqrt(t20);
+    let t22: Real = 14.300666256711896 * x[2];
+    let t23: Real = t21 - t22;
+    let t24: Real = Float::max(0.0, t23);
+    let t25: Real = t24 * t24;
+    let t26: Real = 0.766044443118978 * t15;
+    let t27: Real = t26 - u[2];
+    let t28: Real = Float::max(0.0, t27);
+    let t29: Real = t28 * t28;
+    let t30: Real = t15 - 13258.1771;
+    let t31: Real = Float::max(0.0, t30);
+    let t32: Real = t31 * t31;
+    let t33: Real = 4971.8164 - t15;
+    let t34: Real = Float::max(0.0, t33);
+    let t35: Real = t34 * t34;
+    let t36: Real = t32 + t35;
+    let t37: Real = t29 + t36;
+    let t38: Real = t25 + t37;
+    let t39: Real = t38 * s;
+    f[0] = t0;
+    f[1] = t1;
+    f[2] = t2;
+    f[3] = t4;
+    f[4] = t6;
+    f[5] = t9;
+    f[6] = t17;
+    f[7] = t39;
+}
+/// The dilated dynamics with its exact Jacobians: `a = df/dx` (entries at
+/// `A_ROWS[k], A_COLS[k]`), `b = df/du` (at `B_ROWS`, `B_COLS`) and the
+/// dilation column `ds = df/ds`.
+#[allow(clippy::too_many_arguments)]
+pub fn dynamics_jacobians(
+    x: &[Real; NX],
+    u: &[Real; NU],
+    s: Real,
+    p: &Params,
+    f: &mut [Real; NX],
+    a: &mut [Real; A_NNZ],
+    b: &mut [Real; B_NNZ],
+    ds: &mut [Real; NX],
+) {
+    let _ = p;
+    let t0: Real = x[3] * s;
+    let t1: Real = x[4] * s;
+    let t2: Real = x[5] * s;
+    let t3: Real = u[0] / x[6];
+    let t4: Real = t3 * s;
+    let t5: Real = u[1] / x[6];
+    let t6: Real = t5 * s;
+    let t7: Real = u[2] / x[6];
+    let t8: Real = (-3.7114) + t7;
+    let t9: Real = t8 * s;
+    let t10: Real = u[2] * u[2];
+    let t11: Real = u[0] * u[0];
+    let t12: Real = u[1] * u[1];
+    let t13: Real = t11 + t12;
+    let t14: Real = t10 + t13;
+    let t15: Real = Float::sqrt(t14);
+    let t16: Real = (-0.0005086281851441083) * t15;
+    let t17: Real = t16 * s;
+    let t18: Real = x[0] * x[0];
+    let t19: Real = x[1] * x[1];
+    let t20: Real = t18 + t19;
+    let t21: Real = Float::sqrt(t20);
+    let t22: Real = 14.300666256711896 * x[2];
+    let t23: Real = t21 - t22;
+    let t24: Real = Float::max(0.0, t23);
+    let t25: Real = t24 * t24;
+    let t26: Real = 0.766044443118978 * t15;
+    let t27: Real = t26 - u[2];
+    let t28: Real = Float::max(0.0, t27);
+    let t29: Real = t28 * t28;
+    let t30: Real = t15 - 13258.1771;
+    let t31: Real = Float::max(0.0, t30);
+    let t32: Real = t31 * t31;
+    let t33: Real = 4971.8164 - t15;
+    let t34: Real = Float::max(0.0, t33);
+    let t35: Real = t34 * t34;
+    let t36: Real = t32 + t35;
+    let t37: Real = t29 + t36;
+    let t38: Real = t25 + t37;
+    let t39: Real = t38 * s;
+    let t40: Real = t3 / x[6];
+    let t41: Real = s * t40;
+    let t42: Real = -t41;
+    let t43: Real = t5 / x[6];
+    let t44: Real = s * t43;
+    let t45: Real = -t44;
+    let t46: Real = t7 / x[6];
+    let t47: Real = s * t46;
+    let t48: Real = -t47;
+    let t49: Real = 2.0 * x[0];
+    let t50: Real = 0.5 / t21;
+    let t51: Real = t49 * t50;
+    let t52: Real = if t23 > 0.0 { 1.0 } else { 0.0 };
+    let t53: Real = t51 * t52;
+    let t54: Real = 2.0 * t24;
+    let t55: Real = t53 * t54;
+    let t56: Real = s * t55;
+    let t57: Real = 2.0 * x[1];
+    let t58: Real = t50 * t57;
+    let t59: Real = t52 * t58;
+    let t60: Real = t54 * t59;
+    let t61: Real = s * t60;
+    let t62: Real = (-14.300666256711896) * t52;
+    let t63: Real = t54 * t62;
+    let t64: Real = s * t63;
+    let t65: Real = 1.0 / x[6];
+    let t66: Real = s * t65;
+    let t67: Real = 2.0 * u[0];
+    let t68: Real = 0.5 / t15;
+    let t69: Real = t67 * t68;
+    let t70: Real = (-0.0005086281851441083) * t69;
+    let t71: Real = s * t70;
+    let t72: Real = 2.0 * u[1];
+    let t73: Real = t68 * t72;
+    let t74: Real = (-0.0005086281851441083) * t73;
+    let t75: Real = s * t74;
+    let t76: Real = 2.0 * u[2];
+    let t77: Real = t68 * t76;
+    let t78: Real = (-0.0005086281851441083) * t77;
+    let t79: Real = s * t78;
+    let t80: Real = 0.766044443118978 * t69;
+    let t81: Real = if t27 > 0.0 { 1.0 } else { 0.0 };
+    let t82: Real = t80 * t81;
+    let t83: Real = 2.0 * t28;
+    let t84: Real = t82 * t83;
+    let t85: Real = if t30 > 0.0 { 1.0 } else { 0.0 };
+    let t86: Real = t69 * t85;
+    let t87: Real = 2.0 * t31;
+    let t88: Real = t86 * t87;
+    let t89: Real = if t33 > 0.0 { 1.0 } else { 0.0 };
+    let t90: Real = t69 * t89;
+    let t91: Real = 2.0 * t34;
+    let t92: Real = t90 * t91;
+    let t93: Real = t88 - t92;
+    let t94: Real = t84 + t93;
+    let t95: Real = s * t94;
+    let t96: Real = 0.766044443118978 * t73;
+    let t97: Real = t81 * t96;
+    let t98: Real = t83 * t97;
+    let t99: Real = t73 * t85;
+    let t100: Real = t87 * t99;
+    let t101: Real = t73 * t89;
+    let t102: Real = t91 * t101;
+    let t103: Real = t100 - t102;
+    let t104: Real = t98 + t103;
+    let t105: Real = s * t104;
+    let t106: Real = 0.766044443118978 * t77;
+    let t107: Real = t106 - 1.0;
+    let t108: Real = t81 * t107;
+    let t109: Real = t83 * t108;
+    let t110: Real = t77 * t85;
+    let t111: Real = t87 * t110;
+    let t112: Real = t77 * t89;
+    let t113: Real = t91 * t112;
+    let t114: Real = t111 - t113;
+    let t115: Real = t109 + t114;
+    let t116: Real = s * t115;
+    f[0] = t0;
+    f[1] = t1;
+    f[2] = t2;
+    f[3] = t4;
+    f[4] = t6;
+    f[5] = t9;
+    f[6] = t17;
+    f[7] = t39;
+    a[0] = s;
+    a[1] = s;
+    a[2] = s;
+    a[3] = t42;
+    a[4] = t45;
+    a[5] = t48;
+    a[6] = t56;
+    a[7] = t61;
+    a[8] = t64;
+    b[0] = t66;
+    b[1] = t66;
+    b[2] = t66;
+    b[3] = t71;
+    b[4] = t75;
+    b[5] = t79;
+    b[6] = t95;
+    b[7] = t105;
+    b[8] = t116;
+    ds[0] = x[3];
+    ds[1] = x[4];
+    ds[2] = x[5];
+    ds[3] = t3;
+    ds[4] = t5;
+    ds[5] = t8;
+    ds[6] = t16;
+    ds[7] = t38;
+}
+/// How a constraint enters the convex subproblem.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ConstraintClass {
+    /// Affine or a norm cone of affine maps: kept exactly.
+    Convex,
+    /// A norm cone of a nonlinear map: only the map is linearized.
+    ConvexOverNonlinear,
+    /// Linearized with a penalized virtual buffer.
+    Nonconvex,
+}
+/// Norm of a cone constraint.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Norm {
+    /// 1-norm.
+    One,
+    /// Euclidean norm.
+    Two,
+    /// Infinity norm.
+    Inf,
+}
+/// Meaning of a constraint map `c`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ConstraintForm {
+    /// Every row `c_i <= 0`.
+    NonPositive,
+    /// Every row `c_i == 0`.
+    Zero,
+    /// `norm(c[1..]) <= c[0]`.
+    Cone(Norm),
+}
+/// Description of one nodal constraint.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ConstraintInfo {
+    /// Name (its functions are `constraint_<name>` and `constraint_<name>_jacobian`).
+    pub name: &'static str,
+    /// Class.
+    pub class: ConstraintClass,
+    /// Form.
+    pub form: ConstraintForm,
+    /// Rows of the map.
+    pub rows: usize,
+    /// Length of the parameter array it runs over (1 without a loop).
+    pub count: usize,
+    /// (node, array element) pairs where it holds.
+    pub at: &'static [(usize, usize)],
+}
+/// Every nodal constraint.
+pub const CONSTRAINTS: [ConstraintInfo; 0] = [];
