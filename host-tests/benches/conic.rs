@@ -1,2 +1,146 @@
-//! Conic solver benchmark: our solver against Clarabel on the same instances.
-fn main() {}
+//! Conic solver benchmark: our solver against Clarabel on the same
+//! instances, same tolerances, in the same run.
+//!
+//! Every family instance with 100 to 3000 variables is solved by
+//! `HostSolver::solve` and by Clarabel's `solve()`; only the solve call is
+//! timed (Clarabel's solver is rebuilt before each timed solve, outside the
+//! timed region; ours reuses its analysis and workspace, as a generated
+//! crate does). At the end a markdown table gives iterations, the median of
+//! the recorded solve times and the ratio ours / Clarabel.
+//!
+//! Run with `cargo bench -p host-tests --bench conic`.
+
+use std::time::{Duration, Instant};
+
+use codegen::socp::HostSolver;
+use criterion::{Criterion, SamplingMode};
+use host_tests::{clarabel_ref, families};
+use solver_core::conic::Settings;
+
+struct Row {
+    name: String,
+    n: usize,
+    rows: usize,
+    ours_iterations: usize,
+    theirs_iterations: usize,
+    ours: Vec<Duration>,
+    theirs: Vec<Duration>,
+    status: String,
+}
+
+fn median(samples: &mut [Duration]) -> Duration {
+    if samples.is_empty() {
+        return Duration::ZERO;
+    }
+    samples.sort_unstable();
+    let mid = samples.len() / 2;
+    if samples.len().is_multiple_of(2) {
+        (samples[mid - 1] + samples[mid]) / 2
+    } else {
+        samples[mid]
+    }
+}
+
+fn format_time(d: Duration) -> String {
+    let us = d.as_secs_f64() * 1e6;
+    if us >= 1000.0 {
+        format!("{:.2} ms", us / 1000.0)
+    } else {
+        format!("{us:.1} us")
+    }
+}
+
+fn main() {
+    let mut criterion = Criterion::default()
+        .sample_size(10)
+        .warm_up_time(Duration::from_millis(300))
+        .measurement_time(Duration::from_secs(1))
+        .configure_from_args();
+    let settings = Settings::<f64>::default();
+    let mut table = Vec::new();
+
+    for (name, problem) in families::all() {
+        if problem.n < 100 || problem.n > 3000 {
+            continue;
+        }
+        let mut ours = HostSolver::new(problem.clone()).expect("family instances are valid");
+        ours.settings = settings;
+        let info = ours.solve();
+        let reference = clarabel_ref::solve_with(&problem, &settings);
+        let mut row = Row {
+            name: name.clone(),
+            n: problem.n,
+            rows: problem.m + problem.p,
+            ours_iterations: info.iterations,
+            theirs_iterations: reference.iterations,
+            ours: Vec::new(),
+            theirs: Vec::new(),
+            status: format!("{:?} / {:?}", info.status, reference.clarabel_status),
+        };
+
+        let mut group = criterion.benchmark_group(name.as_str());
+        group.sampling_mode(SamplingMode::Flat);
+        let samples = &mut row.ours;
+        group.bench_function("ours", |b| {
+            b.iter_custom(|iters| {
+                let mut total = Duration::ZERO;
+                for _ in 0..iters {
+                    let start = Instant::now();
+                    let info = ours.solve();
+                    let elapsed = start.elapsed();
+                    std::hint::black_box(info);
+                    samples.push(elapsed);
+                    total += elapsed;
+                }
+                total
+            })
+        });
+        let samples = &mut row.theirs;
+        group.bench_function("clarabel", |b| {
+            b.iter_custom(|iters| {
+                let mut total = Duration::ZERO;
+                for _ in 0..iters {
+                    let mut solver = clarabel_ref::setup(&problem, &settings)
+                        .expect("Clarabel accepts the instance");
+                    let start = Instant::now();
+                    clarabel::solver::IPSolver::solve(&mut solver);
+                    let elapsed = start.elapsed();
+                    std::hint::black_box(&solver.solution.obj_val);
+                    samples.push(elapsed);
+                    total += elapsed;
+                }
+                total
+            })
+        });
+        group.finish();
+        table.push(row);
+    }
+    criterion.final_summary();
+
+    println!();
+    println!(
+        "| instance | n | m+p | ours it | Clarabel it | ours median | Clarabel median | ratio | status (ours / Clarabel) |"
+    );
+    println!("|---|---:|---:|---:|---:|---:|---:|---:|---|");
+    for mut row in table {
+        let ours = median(&mut row.ours);
+        let theirs = median(&mut row.theirs);
+        let ratio = if theirs.is_zero() {
+            f64::NAN
+        } else {
+            ours.as_secs_f64() / theirs.as_secs_f64()
+        };
+        println!(
+            "| {} | {} | {} | {} | {} | {} | {} | {:.2} | {} |",
+            row.name,
+            row.n,
+            row.rows,
+            row.ours_iterations,
+            row.theirs_iterations,
+            format_time(ours),
+            format_time(theirs),
+            ratio,
+            row.status
+        );
+    }
+}

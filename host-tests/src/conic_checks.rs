@@ -9,20 +9,25 @@ use codegen::socp::{Csc, SocpProblem};
 
 /// `y += M x`.
 pub fn mul_add(m: &Csc, x: &[f64], y: &mut [f64]) {
-    for j in 0..m.ncols {
+    for (j, xj) in x.iter().enumerate().take(m.ncols) {
         for k in m.colptr[j]..m.colptr[j + 1] {
-            y[m.rowval[k]] += m.nzval[k] * x[j];
+            y[m.rowval[k]] += m.nzval[k] * xj;
         }
     }
 }
 
 /// `y += M' x`.
 pub fn mul_t_add(m: &Csc, x: &[f64], y: &mut [f64]) {
-    for j in 0..m.ncols {
+    for (j, yj) in y.iter_mut().enumerate().take(m.ncols) {
         for k in m.colptr[j]..m.colptr[j + 1] {
-            y[j] += m.nzval[k] * x[m.rowval[k]];
+            *yj += m.nzval[k] * x[m.rowval[k]];
         }
     }
+}
+
+/// `value <= bound`, false when either is NaN (so a NaN residual fails).
+pub fn within(value: f64, bound: f64) -> bool {
+    value <= bound
 }
 
 /// `P x` from the upper triangle of `P` (zero for an LP).
@@ -163,7 +168,7 @@ impl Residuals {
     pub fn check(&self, tol: f64) -> Result<(), String> {
         let mut failures = Vec::new();
         let mut test = |name: &str, value: f64, scale: f64| {
-            if !(value <= tol * scale) {
+            if !within(value, tol * scale) {
                 failures.push(format!("{name} = {value:.3e} > {tol:.1e} * {scale:.3e}"));
             }
         };
@@ -199,7 +204,7 @@ pub fn check_primal_infeasibility(
     tol: f64,
 ) -> Result<(), String> {
     let value = dot(&problem.b, y) + dot(&problem.h, z);
-    if !(value < 0.0) {
+    if !within(value, -f64::MIN_POSITIVE) {
         return Err(format!("b'y + h'z = {value:.3e} is not negative"));
     }
     let scale = -1.0 / value;
@@ -210,11 +215,11 @@ pub fn check_primal_infeasibility(
     mul_t_add(&problem.g, &z, &mut r);
     let size = 1.0 + norm_inf(&y).max(norm_inf(&z));
     let mut failures = Vec::new();
-    if !(norm_inf(&r) <= tol * size) {
+    if !within(norm_inf(&r), tol * size) {
         failures.push(format!("||A'y + G'z|| = {:.3e}", norm_inf(&r)));
     }
     let viol = cone_violation(problem, &z);
-    if !(viol <= tol * size) {
+    if !within(viol, tol * size) {
         failures.push(format!("dist(z, K*) = {viol:.3e}"));
     }
     if failures.is_empty() {
@@ -232,7 +237,7 @@ pub fn check_primal_infeasibility(
 /// What fails.
 pub fn check_dual_infeasibility(problem: &SocpProblem, x: &[f64], tol: f64) -> Result<(), String> {
     let value = dot(&problem.c, x);
-    if !(value < 0.0) {
+    if !within(value, -f64::MIN_POSITIVE) {
         return Err(format!("c'x = {value:.3e} is not negative"));
     }
     let x: Vec<f64> = x.iter().map(|v| v / -value).collect();
@@ -251,7 +256,7 @@ pub fn check_dual_infeasibility(problem: &SocpProblem, x: &[f64], tol: f64) -> R
         ("||Ax||", norm_inf(&ax)),
         ("dist(-Gx, K)", cone_violation(problem, &minus_gx)),
     ] {
-        if !(v <= tol * size) {
+        if !within(v, tol * size) {
             failures.push(format!("{name} = {v:.3e}"));
         }
     }

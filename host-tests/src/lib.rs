@@ -2,6 +2,7 @@
 //! problem families, and helpers shared by the test suites and benchmarks.
 
 pub mod clarabel_ref;
+pub mod compare;
 pub mod conic_checks;
 pub mod families;
 pub mod interp_dual;

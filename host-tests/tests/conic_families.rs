@@ -2,13 +2,15 @@
 //! status, objective and residual checks, plus analytic anchors of the
 //! families themselves.
 
-use host_tests::clarabel_ref;
 use host_tests::conic_checks::{Residuals, cone_violation, norm_inf};
 use host_tests::families::{self, Size, mpc, pdg};
+use host_tests::{clarabel_ref, compare};
 use solver_core::conic::Status;
 
 /// Residuals relative to the data and iterate scale (see `Residuals::check`).
 const RESIDUAL_TOL: f64 = 1e-6;
+/// Relative objective gap to Clarabel.
+const GAP_TOL: f64 = 1e-6;
 
 #[test]
 fn instances_span_the_requested_sizes() {
@@ -102,4 +104,19 @@ fn pdg_optimum_is_a_physical_landing() {
         let fuel: f64 = (0..nn).map(|k| r.x[10 * k + 9]).sum::<f64>() * spec.final_time / nn as f64;
         assert!(fuel > spec.rho_min * spec.final_time && fuel < spec.rho_max * spec.final_time);
     }
+}
+
+#[test]
+fn ours_agrees_with_clarabel_on_every_instance() {
+    let mut failures = Vec::new();
+    for (name, problem) in families::all() {
+        match compare::solve_and_compare(&problem, GAP_TOL, RESIDUAL_TOL) {
+            Ok(c) => println!(
+                "{name:14} ours {:?} {:2} it  Clarabel {:2} it  gap {:.1e}",
+                c.ours.info.status, c.ours.info.iterations, c.theirs.iterations, c.gap
+            ),
+            Err(e) => failures.push(format!("{name}: {e}")),
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
 }

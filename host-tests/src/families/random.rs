@@ -257,6 +257,7 @@ fn interior_point(rng: &mut SplitMix64, l: usize, q: &[usize]) -> Vec<f64> {
 
 /// A random primal-infeasible problem (`p >= 1`) with the certificate
 /// `(y0, z0)`: `A'y0 + G'z0 = 0`, `z0 in int K*`, `b'y0 + h'z0 = -1`.
+/// The dual is strictly feasible, so the problem is not also unbounded.
 /// Returns the problem and the certificate.
 pub fn primal_infeasible(
     seed: u64,
@@ -289,20 +290,27 @@ pub fn primal_infeasible(
         let d: Vec<(usize, usize, f64)> = (0..n).map(|i| (i, i, rng.range(0.5, 2.0))).collect();
         Csc::from_triplets(n, n, &d)
     });
-    let c: Vec<f64> = (0..n).map(|_| rng.normal()).collect();
-    let problem = SocpProblem {
+    let mut problem = SocpProblem {
         n,
         m,
         p,
         l,
         q: q.to_vec(),
         p_upper,
-        c,
+        c: vec![0.0; n],
         a: Csc::from_dense(p, n, &a_dense),
         b,
         g: Csc::from_dense(m, n, &g_dense),
         h,
     };
+    // c = -A'y1 - G'z1 with z1 in int K*: the dual is feasible, so the
+    // problem is not also unbounded.
+    let y1: Vec<f64> = (0..p).map(|_| rng.normal()).collect();
+    let z1 = interior_point(&mut rng, l, q);
+    let mut minus_c = vec![0.0; n];
+    mul_t_add(&problem.a, &y1, &mut minus_c);
+    mul_t_add(&problem.g, &z1, &mut minus_c);
+    problem.c = minus_c.iter().map(|v| -v).collect();
     (problem, y0, z0)
 }
 
