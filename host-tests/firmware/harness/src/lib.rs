@@ -1,0 +1,157 @@
+//! Measurement harness for generated solver crates running as Cortex-M
+//! firmware under QEMU (or on a real part with a debugger attached).
+//!
+//! * [`measure`] runs one closure between the [`bench_start`] and
+//!   [`bench_stop`] markers (an instruction-count plugin counts what runs
+//!   between them) and returns the stack bytes it used, read from a freshly
+//!   painted stack.
+//! * [`hprintln`] prints over semihosting; [`exit`] ends the run with a
+//!   pass/fail status.
+//! * The panic handler is chosen by feature: by default it prints the panic
+//!   and exits with failure; `panic-never` makes any reachable panic a link
+//!   error; `find-panics` spins, so a binary with panic paths still links and
+//!   `scripts/find-panics.sh` can name them.
+#![no_std]
+#![deny(missing_docs)]
+
+use core::ptr::{addr_of, read_volatile, write_volatile};
+use core::sync::atomic::{AtomicU32, Ordering, compiler_fence};
+
+pub use cortex_m_rt;
+pub use cortex_m_semihosting::hprintln;
+
+#[cfg(all(feature = "panic-never", feature = "find-panics"))]
+compile_error!("the features `panic-never` and `find-panics` exclude each other");
+
+unsafe extern "C" {
+    /// Lowest address of the stack region (end of static RAM), from cortex-m-rt's link.x.
+    static _stack_end: u32;
+}
+
+/// The word cortex-m-rt's `paint-stack` writes over the whole stack at reset.
+const PAINT: u32 = cortex_m_rt::STACK_PAINT_VALUE;
+
+/// Bytes left unpainted below the caller's stack pointer, for the frames of
+/// the painting routine itself.
+const PAINT_MARGIN: usize = 64;
+
+static MARK: AtomicU32 = AtomicU32::new(0);
+
+/// Start marker of a measured region (its address is handed to the
+/// instruction-count plugin).
+#[unsafe(no_mangle)]
+#[inline(never)]
+pub extern "C" fn bench_start() {
+    // SAFETY: a volatile store through the atomic's own pointer; volatile
+    // so that the call cannot be removed as free of side effects.
+    unsafe { write_volatile(MARK.as_ptr(), 1) };
+}
+
+/// Stop marker of a measured region. Its body differs from [`bench_start`]
+/// so that function merging cannot give both one address.
+#[unsafe(no_mangle)]
+#[inline(never)]
+pub extern "C" fn bench_stop() {
+    // SAFETY: as in `bench_start`.
+    unsafe { write_volatile(MARK.as_ptr(), 2) };
+}
+
+/// Paints `[_stack_end, top)` word by word.
+#[inline(never)]
+fn paint(top: usize) {
+    let mut p = addr_of!(_stack_end) as usize;
+    while p < top {
+        // SAFETY: the words lie between the end of static RAM and below the
+        // live stack (PAINT_MARGIN under the caller's SP), so nothing live is
+        // overwritten.
+        unsafe { write_volatile(p as *mut u32, PAINT) };
+        p += 4;
+    }
+}
+
+/// Address of the lowest word whose paint was scrubbed, scanning up from
+/// `_stack_end` to `top`.
+#[inline(never)]
+fn lowest_used(top: usize) -> usize {
+    let mut p = addr_of!(_stack_end) as usize;
+    // SAFETY: reads of aligned words inside the stack region.
+    while p < top && unsafe { read_volatile(p as *const u32) } == PAINT {
+        p += 4;
+    }
+    p
+}
+
+/// What [`measure`] found besides the closure's result.
+#[derive(Clone, Copy, Debug)]
+pub struct StackUse {
+    /// Bytes of stack the closure used below the caller's stack pointer.
+    pub bytes: usize,
+    /// Bytes of stack there were to use.
+    pub available: usize,
+    /// True when the lowest stack word was scrubbed: the closure may have run
+    /// into static RAM and the count is a lower bound.
+    pub exhausted: bool,
+}
+
+/// Runs `f` between the region markers on a freshly painted stack.
+#[inline(never)]
+pub fn measure<R>(f: impl FnOnce() -> R) -> (R, StackUse) {
+    let sp = cortex_m::register::msp::read() as usize;
+    let top = sp.saturating_sub(PAINT_MARGIN);
+    let bottom = addr_of!(_stack_end) as usize;
+    paint(top);
+    compiler_fence(Ordering::SeqCst);
+    bench_start();
+    let r = core::hint::black_box(f());
+    bench_stop();
+    compiler_fence(Ordering::SeqCst);
+    let low = lowest_used(top);
+    let use_ = StackUse {
+        bytes: sp.saturating_sub(low),
+        available: sp.saturating_sub(bottom),
+        exhausted: low <= bottom,
+    };
+    (r, use_)
+}
+
+/// Ends the run: exit status 0 when `ok`, 1 otherwise (QEMU with
+/// `-semihosting-config enable=on` turns this into its process status).
+pub fn exit(ok: bool) -> ! {
+    use cortex_m_semihosting::debug;
+    debug::exit(if ok {
+        debug::EXIT_SUCCESS
+    } else {
+        debug::EXIT_FAILURE
+    });
+    // Without a debugger the exit call returns: stay here.
+    loop {
+        cortex_m::asm::wfi();
+    }
+}
+
+#[cfg(not(any(feature = "panic-never", feature = "find-panics")))]
+#[panic_handler]
+fn panic(info: &core::panic::PanicInfo) -> ! {
+    hprintln!("panicked: {}", info);
+    exit(false)
+}
+
+#[cfg(feature = "panic-never")]
+#[panic_handler]
+fn panic(_: &core::panic::PanicInfo) -> ! {
+    unsafe extern "Rust" {
+        #[link_name = "\n\nERROR(panic-never): a panic is reachable in this firmware; run scripts/find-panics.sh\n\n"]
+        fn a_panic_is_reachable() -> !;
+    }
+    // SAFETY: never runs: the symbol does not exist, so this only links when
+    // the optimizer removed every call to the panic handler.
+    unsafe { a_panic_is_reachable() }
+}
+
+#[cfg(feature = "find-panics")]
+#[panic_handler]
+fn panic(_: &core::panic::PanicInfo) -> ! {
+    loop {
+        cortex_m::asm::nop();
+    }
+}
