@@ -335,6 +335,7 @@ fn ident(s: &str) -> Ident {
 fn index_table(name: &Ident, v: &[usize], doc: &str) -> TokenStream {
     let n = usize_lit(v.len());
     let vals = v.iter().map(|&x| usize_lit(x));
+    let doc = format!(" {doc}");
     quote! {
         #[doc = #doc]
         pub const #name: [usize; #n] = [#(#vals),*];
@@ -412,7 +413,7 @@ pub fn model_tokens_with(model: &Model, real: Real) -> TokenStream {
                 let name = format_ident!("{}_{}", prefix, b.name.to_uppercase());
                 let (lo, hi) = (usize_lit(b.offset), usize_lit(b.offset + b.len));
                 let doc = format!(
-                    "Components of `{}` in the {} vector.",
+                    " Components of `{}` in the {} vector.",
                     b.name,
                     prefix.to_lowercase()
                 );
@@ -430,7 +431,7 @@ pub fn model_tokens_with(model: &Model, real: Real) -> TokenStream {
     let pfields = model.params.iter().map(|p| {
         let n = ident(&p.name);
         let t = param_type(p.shape, p.array);
-        let doc = format!("Runtime parameter `{}`.", p.name);
+        let doc = format!(" Runtime parameter `{}`.", p.name);
         quote!(#[doc = #doc] pub #n: #t)
     });
     let pdefaults = model.params.iter().map(|p| {
@@ -641,19 +642,19 @@ pub fn model_tokens_with(model: &Model, real: Real) -> TokenStream {
         let (g1, b1, body1) = emit_fn(false);
         let (g2, b2, body2) = emit_fn(true);
         let doc1 = format!(
-            "Map `c` of constraint `{}` at loop element `i`; false when `i` is out of range.",
+            " Map `c` of constraint `{}` at loop element `i`; false when `i` is out of range.",
             c.name
         );
         let doc2 = format!(
-            "Map of constraint `{}` and its sparse Jacobians; false when `i` is out of range.",
+            " Map of constraint `{}` and its sparse Jacobians; false when `i` is out of range.",
             c.name
         );
         cons_items.push(quote! {
-            #[doc = "Rows of the constraint map."]
+            #[doc = " Rows of the constraint map."]
             pub const #rows_c: usize = #m;
-            #[doc = "Nonzeros of the state Jacobian."]
+            #[doc = " Nonzeros of the state Jacobian."]
             pub const #jx_nnz: usize = #njx;
-            #[doc = "Nonzeros of the control Jacobian."]
+            #[doc = " Nonzeros of the control Jacobian."]
             pub const #ju_nnz: usize = #nju;
             #(#tabs)*
             #[doc = #doc1]
@@ -769,7 +770,7 @@ pub fn model_tokens_with(model: &Model, real: Real) -> TokenStream {
     .map(lit);
     let [w0, w1, w2, w3, w4, w5, w6, w7, w8, w9] = w;
     let name_doc = format!(
-        "Model of `{}`: {} states, {} controls, {} nodes.",
+        " Model of `{}`: {} states, {} controls, {} nodes.",
         model.name, model.nx, model.nu, model.settings.nodes
     );
 

@@ -63,7 +63,10 @@ pub fn parse_tokens(tokens: TokenStream) -> Result<Problem, Vec<syn::Error>> {
         Ok(Some(p)) if errors.is_empty() => Ok(p),
         Ok(_) => Err(errors),
         Err(e) => {
-            errors.insert(0, e);
+            // With item errors recorded, the outer error is their follow-on.
+            if errors.is_empty() {
+                errors.push(e);
+            }
             Err(errors)
         }
     }

@@ -1355,7 +1355,12 @@ pub fn check(problem: &ast::Problem) -> Result<Spec, Vec<Diagnostic>> {
                     continue;
                 };
                 let (shape, off) = (c.states[si].shape, c.states[si].offset);
+                let placeholder = c.konst(0.0);
                 let Ok(v) = c.eval(&eq.rhs, sym) else {
+                    // Reported already; count the state as defined.
+                    for d in &mut dynamics[off..off + shape.len()] {
+                        d.get_or_insert(placeholder);
+                    }
                     continue;
                 };
                 let v = if v.shape == Shape::Scalar && shape != Shape::Scalar {
@@ -1371,6 +1376,9 @@ pub fn check(problem: &ast::Problem) -> Result<Spec, Vec<Diagnostic>> {
                         eq.rhs.span,
                         format!("the derivative of `{s}` ({shape}) is a {}", v.shape),
                     );
+                    for d in &mut dynamics[off..off + shape.len()] {
+                        d.get_or_insert(placeholder);
+                    }
                     continue;
                 }
                 if dynamics[off].is_some() {

@@ -1,4 +1,4 @@
-//!Model of `brachistochrone`: 3 states, 1 controls, 20 nodes.
+//! Model of `brachistochrone`: 3 states, 1 controls, 20 nodes.
 #![allow(
     clippy::approx_constant,
     clippy::excessive_precision,
@@ -14,11 +14,11 @@ pub const NX: usize = 3;
 pub const NU: usize = 1;
 /// Number of nodes.
 pub const NODES: usize = 20;
-///Components of `p` in the state vector.
+/// Components of `p` in the state vector.
 pub const STATE_P: core::ops::Range<usize> = 0..2;
-///Components of `v` in the state vector.
+/// Components of `v` in the state vector.
 pub const STATE_V: core::ops::Range<usize> = 2..3;
-///Components of `theta` in the control vector.
+/// Components of `theta` in the control vector.
 pub const CONTROL_THETA: core::ops::Range<usize> = 0..1;
 /// Runtime parameters: change them without regenerating.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -177,13 +177,13 @@ pub const CTCS_STATES: [usize; 0] = [];
 pub const A_NNZ: usize = 2;
 /// Nonzeros of `df/du`.
 pub const B_NNZ: usize = 3;
-///Row of each entry of `df/dx`.
+/// Row of each entry of `df/dx`.
 pub const A_ROWS: [usize; 2] = [0, 1];
-///Column of each entry of `df/dx`.
+/// Column of each entry of `df/dx`.
 pub const A_COLS: [usize; 2] = [2, 2];
-///Row of each entry of `df/du`.
+/// Row of each entry of `df/du`.
 pub const B_ROWS: [usize; 3] = [0, 1, 2];
-///Column of each entry of `df/du`.
+/// Column of each entry of `df/du`.
 pub const B_COLS: [usize; 3] = [0, 0, 0];
 /// The dilated dynamics `f = s * f(x, u, p)` (derivative with respect to normalized time).
 pub fn dynamics(

@@ -1,4 +1,4 @@
-//!Model of `dubins_car`: 4 states, 2 controls, 8 nodes.
+//! Model of `dubins_car`: 4 states, 2 controls, 8 nodes.
 #![allow(
     clippy::approx_constant,
     clippy::excessive_precision,
@@ -14,22 +14,22 @@ pub const NX: usize = 4;
 pub const NU: usize = 2;
 /// Number of nodes.
 pub const NODES: usize = 8;
-///Components of `p` in the state vector.
+/// Components of `p` in the state vector.
 pub const STATE_P: core::ops::Range<usize> = 0..2;
-///Components of `heading` in the state vector.
+/// Components of `heading` in the state vector.
 pub const STATE_HEADING: core::ops::Range<usize> = 2..3;
-///Components of `ctcs_path` in the state vector.
+/// Components of `ctcs_path` in the state vector.
 pub const STATE_CTCS_PATH: core::ops::Range<usize> = 3..4;
-///Components of `speed` in the control vector.
+/// Components of `speed` in the control vector.
 pub const CONTROL_SPEED: core::ops::Range<usize> = 0..1;
-///Components of `turn_rate` in the control vector.
+/// Components of `turn_rate` in the control vector.
 pub const CONTROL_TURN_RATE: core::ops::Range<usize> = 1..2;
 /// Runtime parameters: change them without regenerating.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Params {
-    ///Runtime parameter `obstacle`.
+    /// Runtime parameter `obstacle`.
     pub obstacle: [Real; 2],
-    ///Runtime parameter `radius`.
+    /// Runtime parameter `radius`.
     pub radius: Real,
 }
 impl Params {
@@ -180,13 +180,13 @@ pub const CTCS_STATES: [usize; 1] = [3];
 pub const A_NNZ: usize = 4;
 /// Nonzeros of `df/du`.
 pub const B_NNZ: usize = 3;
-///Row of each entry of `df/dx`.
+/// Row of each entry of `df/dx`.
 pub const A_ROWS: [usize; 4] = [0, 1, 3, 3];
-///Column of each entry of `df/dx`.
+/// Column of each entry of `df/dx`.
 pub const A_COLS: [usize; 4] = [2, 2, 0, 1];
-///Row of each entry of `df/du`.
+/// Row of each entry of `df/du`.
 pub const B_ROWS: [usize; 3] = [0, 1, 2];
-///Column of each entry of `df/du`.
+/// Column of each entry of `df/du`.
 pub const B_COLS: [usize; 3] = [0, 0, 1];
 /// The dilated dynamics `f = s * f(x, u, p)` (derivative with respect to normalized time).
 pub fn dynamics(

@@ -1,4 +1,4 @@
-//!Model of `planar_arm`: 8 states, 3 controls, 15 nodes.
+//! Model of `planar_arm`: 8 states, 3 controls, 15 nodes.
 #![allow(
     clippy::approx_constant,
     clippy::excessive_precision,
@@ -14,22 +14,22 @@ pub const NX: usize = 8;
 pub const NU: usize = 3;
 /// Number of nodes.
 pub const NODES: usize = 15;
-///Components of `q` in the state vector.
+/// Components of `q` in the state vector.
 pub const STATE_Q: core::ops::Range<usize> = 0..3;
-///Components of `dq` in the state vector.
+/// Components of `dq` in the state vector.
 pub const STATE_DQ: core::ops::Range<usize> = 3..6;
-///Components of `ctcs_path` in the state vector.
+/// Components of `ctcs_path` in the state vector.
 pub const STATE_CTCS_PATH: core::ops::Range<usize> = 6..7;
-///Components of `running_cost` in the state vector.
+/// Components of `running_cost` in the state vector.
 pub const STATE_RUNNING_COST: core::ops::Range<usize> = 7..8;
-///Components of `tau` in the control vector.
+/// Components of `tau` in the control vector.
 pub const CONTROL_TAU: core::ops::Range<usize> = 0..3;
 /// Runtime parameters: change them without regenerating.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Params {
-    ///Runtime parameter `target`.
+    /// Runtime parameter `target`.
     pub target: [Real; 2],
-    ///Runtime parameter `floor`.
+    /// Runtime parameter `floor`.
     pub floor: Real,
 }
 impl Params {
@@ -211,13 +211,13 @@ pub const CTCS_STATES: [usize; 1] = [6];
 pub const A_NNZ: usize = 18;
 /// Nonzeros of `df/du`.
 pub const B_NNZ: usize = 6;
-///Row of each entry of `df/dx`.
+/// Row of each entry of `df/dx`.
 pub const A_ROWS: [usize; 18] = [0, 1, 2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 6, 6, 6];
-///Column of each entry of `df/dx`.
+/// Column of each entry of `df/dx`.
 pub const A_COLS: [usize; 18] = [3, 4, 5, 0, 1, 2, 3, 0, 1, 2, 4, 0, 1, 2, 5, 0, 1, 2];
-///Row of each entry of `df/du`.
+/// Row of each entry of `df/du`.
 pub const B_ROWS: [usize; 6] = [3, 4, 5, 7, 7, 7];
-///Column of each entry of `df/du`.
+/// Column of each entry of `df/du`.
 pub const B_COLS: [usize; 6] = [0, 1, 2, 0, 1, 2];
 /// The dilated dynamics `f = s * f(x, u, p)` (derivative with respect to normalized time).
 pub fn dynamics(
@@ -509,21 +509,21 @@ pub const CONSTRAINTS: [ConstraintInfo; 2] = [
         ],
     },
 ];
-///Rows of the constraint map.
+/// Rows of the constraint map.
 pub const REACH_ROWS: usize = 2;
-///Nonzeros of the state Jacobian.
+/// Nonzeros of the state Jacobian.
 pub const REACH_JX_NNZ: usize = 6;
-///Nonzeros of the control Jacobian.
+/// Nonzeros of the control Jacobian.
 pub const REACH_JU_NNZ: usize = 0;
-///Row of each entry of the state Jacobian.
+/// Row of each entry of the state Jacobian.
 pub const REACH_JX_ROWS: [usize; 6] = [0, 0, 0, 1, 1, 1];
-///Column of each entry of the state Jacobian.
+/// Column of each entry of the state Jacobian.
 pub const REACH_JX_COLS: [usize; 6] = [0, 1, 2, 0, 1, 2];
-///Row of each entry of the control Jacobian.
+/// Row of each entry of the control Jacobian.
 pub const REACH_JU_ROWS: [usize; 0] = [];
-///Column of each entry of the control Jacobian.
+/// Column of each entry of the control Jacobian.
 pub const REACH_JU_COLS: [usize; 0] = [];
-///Map `c` of constraint `reach` at loop element `i`; false when `i` is out of range.
+/// Map `c` of constraint `reach` at loop element `i`; false when `i` is out of range.
 pub fn constraint_reach(
     x: &[Real; NX],
     u: &[Real; NU],
@@ -555,7 +555,7 @@ pub fn constraint_reach(
     c[1] = t17;
     true
 }
-///Map of constraint `reach` and its sparse Jacobians; false when `i` is out of range.
+/// Map of constraint `reach` and its sparse Jacobians; false when `i` is out of range.
 #[allow(clippy::too_many_arguments)]
 pub fn constraint_reach_jacobian(
     x: &[Real; NX],
@@ -604,21 +604,21 @@ pub fn constraint_reach_jacobian(
     jx[5] = t7;
     true
 }
-///Rows of the constraint map.
+/// Rows of the constraint map.
 pub const ELBOW_ROWS: usize = 1;
-///Nonzeros of the state Jacobian.
+/// Nonzeros of the state Jacobian.
 pub const ELBOW_JX_NNZ: usize = 1;
-///Nonzeros of the control Jacobian.
+/// Nonzeros of the control Jacobian.
 pub const ELBOW_JU_NNZ: usize = 0;
-///Row of each entry of the state Jacobian.
+/// Row of each entry of the state Jacobian.
 pub const ELBOW_JX_ROWS: [usize; 1] = [0];
-///Column of each entry of the state Jacobian.
+/// Column of each entry of the state Jacobian.
 pub const ELBOW_JX_COLS: [usize; 1] = [1];
-///Row of each entry of the control Jacobian.
+/// Row of each entry of the control Jacobian.
 pub const ELBOW_JU_ROWS: [usize; 0] = [];
-///Column of each entry of the control Jacobian.
+/// Column of each entry of the control Jacobian.
 pub const ELBOW_JU_COLS: [usize; 0] = [];
-///Map `c` of constraint `elbow` at loop element `i`; false when `i` is out of range.
+/// Map `c` of constraint `elbow` at loop element `i`; false when `i` is out of range.
 pub fn constraint_elbow(
     x: &[Real; NX],
     u: &[Real; NU],
@@ -636,7 +636,7 @@ pub fn constraint_elbow(
     c[0] = t3;
     true
 }
-///Map of constraint `elbow` and its sparse Jacobians; false when `i` is out of range.
+/// Map of constraint `elbow` and its sparse Jacobians; false when `i` is out of range.
 #[allow(clippy::too_many_arguments)]
 pub fn constraint_elbow_jacobian(
     x: &[Real; NX],

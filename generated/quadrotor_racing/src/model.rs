@@ -1,4 +1,4 @@
-//!Model of `quadrotor_racing`: 14 states, 6 controls, 22 nodes.
+//! Model of `quadrotor_racing`: 14 states, 6 controls, 22 nodes.
 #![allow(
     clippy::approx_constant,
     clippy::excessive_precision,
@@ -14,24 +14,24 @@ pub const NX: usize = 14;
 pub const NU: usize = 6;
 /// Number of nodes.
 pub const NODES: usize = 22;
-///Components of `r` in the state vector.
+/// Components of `r` in the state vector.
 pub const STATE_R: core::ops::Range<usize> = 0..3;
-///Components of `v` in the state vector.
+/// Components of `v` in the state vector.
 pub const STATE_V: core::ops::Range<usize> = 3..6;
-///Components of `q` in the state vector.
+/// Components of `q` in the state vector.
 pub const STATE_Q: core::ops::Range<usize> = 6..10;
-///Components of `w` in the state vector.
+/// Components of `w` in the state vector.
 pub const STATE_W: core::ops::Range<usize> = 10..13;
-///Components of `ctcs_path` in the state vector.
+/// Components of `ctcs_path` in the state vector.
 pub const STATE_CTCS_PATH: core::ops::Range<usize> = 13..14;
-///Components of `f` in the control vector.
+/// Components of `f` in the control vector.
 pub const CONTROL_F: core::ops::Range<usize> = 0..3;
-///Components of `tau` in the control vector.
+/// Components of `tau` in the control vector.
 pub const CONTROL_TAU: core::ops::Range<usize> = 3..6;
 /// Runtime parameters: change them without regenerating.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Params {
-    ///Runtime parameter `gates`.
+    /// Runtime parameter `gates`.
     pub gates: [[Real; 3]; 10],
 }
 impl Params {
@@ -279,21 +279,21 @@ pub const CTCS_STATES: [usize; 1] = [13];
 pub const A_NNZ: usize = 56;
 /// Nonzeros of `df/du`.
 pub const B_NNZ: usize = 12;
-///Row of each entry of `df/dx`.
+/// Row of each entry of `df/dx`.
 pub const A_ROWS: [usize; 56] = [
     0, 1, 2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 6, 6, 6, 6, 6, 6, 6, 7, 7, 7, 7, 7, 7,
     7, 8, 8, 8, 8, 8, 8, 8, 9, 9, 9, 9, 9, 9, 9, 13, 13, 13, 13, 13, 13, 13, 13, 13, 13,
     13, 13, 13,
 ];
-///Column of each entry of `df/dx`.
+/// Column of each entry of `df/dx`.
 pub const A_COLS: [usize; 56] = [
     3, 4, 5, 6, 7, 8, 9, 6, 7, 8, 9, 6, 7, 8, 9, 6, 7, 8, 9, 10, 11, 12, 6, 7, 8, 9, 10,
     11, 12, 6, 7, 8, 9, 10, 11, 12, 6, 7, 8, 9, 10, 11, 12, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9,
     10, 11, 12,
 ];
-///Row of each entry of `df/du`.
+/// Row of each entry of `df/du`.
 pub const B_ROWS: [usize; 12] = [3, 3, 3, 4, 4, 4, 5, 5, 5, 10, 11, 12];
-///Column of each entry of `df/du`.
+/// Column of each entry of `df/du`.
 pub const B_COLS: [usize; 12] = [0, 1, 2, 0, 1, 2, 0, 1, 2, 3, 4, 5];
 /// The dilated dynamics `f = s * f(x, u, p)` (derivative with respect to normalized time).
 pub fn dynamics(
@@ -1415,21 +1415,21 @@ pub const CONSTRAINTS: [ConstraintInfo; 1] = [
         ],
     },
 ];
-///Rows of the constraint map.
+/// Rows of the constraint map.
 pub const GATE_ROWS: usize = 4;
-///Nonzeros of the state Jacobian.
+/// Nonzeros of the state Jacobian.
 pub const GATE_JX_NNZ: usize = 3;
-///Nonzeros of the control Jacobian.
+/// Nonzeros of the control Jacobian.
 pub const GATE_JU_NNZ: usize = 0;
-///Row of each entry of the state Jacobian.
+/// Row of each entry of the state Jacobian.
 pub const GATE_JX_ROWS: [usize; 3] = [1, 2, 3];
-///Column of each entry of the state Jacobian.
+/// Column of each entry of the state Jacobian.
 pub const GATE_JX_COLS: [usize; 3] = [0, 1, 2];
-///Row of each entry of the control Jacobian.
+/// Row of each entry of the control Jacobian.
 pub const GATE_JU_ROWS: [usize; 0] = [];
-///Column of each entry of the control Jacobian.
+/// Column of each entry of the control Jacobian.
 pub const GATE_JU_COLS: [usize; 0] = [];
-///Map `c` of constraint `gate` at loop element `i`; false when `i` is out of range.
+/// Map `c` of constraint `gate` at loop element `i`; false when `i` is out of range.
 pub fn constraint_gate(
     x: &[Real; NX],
     u: &[Real; NU],
@@ -1454,7 +1454,7 @@ pub fn constraint_gate(
     c[3] = t5;
     true
 }
-///Map of constraint `gate` and its sparse Jacobians; false when `i` is out of range.
+/// Map of constraint `gate` and its sparse Jacobians; false when `i` is out of range.
 #[allow(clippy::too_many_arguments)]
 pub fn constraint_gate_jacobian(
     x: &[Real; NX],

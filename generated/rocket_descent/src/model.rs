@@ -1,4 +1,4 @@
-//!Model of `rocket_descent`: 8 states, 3 controls, 10 nodes.
+//! Model of `rocket_descent`: 8 states, 3 controls, 10 nodes.
 #![allow(
     clippy::approx_constant,
     clippy::excessive_precision,
@@ -14,15 +14,15 @@ pub const NX: usize = 8;
 pub const NU: usize = 3;
 /// Number of nodes.
 pub const NODES: usize = 10;
-///Components of `p` in the state vector.
+/// Components of `p` in the state vector.
 pub const STATE_P: core::ops::Range<usize> = 0..3;
-///Components of `v` in the state vector.
+/// Components of `v` in the state vector.
 pub const STATE_V: core::ops::Range<usize> = 3..6;
-///Components of `mass` in the state vector.
+/// Components of `mass` in the state vector.
 pub const STATE_MASS: core::ops::Range<usize> = 6..7;
-///Components of `ctcs_path` in the state vector.
+/// Components of `ctcs_path` in the state vector.
 pub const STATE_CTCS_PATH: core::ops::Range<usize> = 7..8;
-///Components of `thrust` in the control vector.
+/// Components of `thrust` in the control vector.
 pub const CONTROL_THRUST: core::ops::Range<usize> = 0..3;
 /// Runtime parameters: change them without regenerating.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -259,13 +259,13 @@ pub const CTCS_STATES: [usize; 1] = [7];
 pub const A_NNZ: usize = 9;
 /// Nonzeros of `df/du`.
 pub const B_NNZ: usize = 9;
-///Row of each entry of `df/dx`.
+/// Row of each entry of `df/dx`.
 pub const A_ROWS: [usize; 9] = [0, 1, 2, 3, 4, 5, 7, 7, 7];
-///Column of each entry of `df/dx`.
+/// Column of each entry of `df/dx`.
 pub const A_COLS: [usize; 9] = [3, 4, 5, 6, 6, 6, 0, 1, 2];
-///Row of each entry of `df/du`.
+/// Row of each entry of `df/du`.
 pub const B_ROWS: [usize; 9] = [3, 4, 5, 6, 6, 6, 7, 7, 7];
-///Column of each entry of `df/du`.
+/// Column of each entry of `df/du`.
 pub const B_COLS: [usize; 9] = [0, 1, 2, 0, 1, 2, 0, 1, 2];
 /// The dilated dynamics `f = s * f(x, u, p)` (derivative with respect to normalized time).
 pub fn dynamics(
