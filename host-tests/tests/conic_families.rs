@@ -120,3 +120,16 @@ fn ours_agrees_with_clarabel_on_every_instance() {
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+/// The committed problem file of the generated powered-descent crate is
+/// the `pdg_s` instance, value for value.
+#[test]
+fn committed_powered_descent_file_is_pdg_s() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../generated/problems/powered_descent_socp.json"
+    );
+    let text = std::fs::read_to_string(path).expect("committed problem file");
+    let problem = codegen::socp::SocpProblem::from_json_str(&text).expect("valid file");
+    assert_eq!(problem, families::by_name("pdg_s").expect("instance"));
+}

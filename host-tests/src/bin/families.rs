@@ -1,4 +1,5 @@
-//! Writes problem-family instances as conic JSON files.
+//! Writes problem-family instances as conic JSON files (the format of
+//! `codegen/src/socp/FORMAT.md`).
 //!
 //! ```text
 //! families --list
@@ -7,26 +8,7 @@
 
 use std::process::ExitCode;
 
-use codegen::socp::{Csc, SocpProblem};
 use host_tests::families;
-use serde_json::{Value, json};
-
-fn csc_json(m: &Csc) -> Value {
-    json!({ "colptr": m.colptr, "rowval": m.rowval, "nzval": m.nzval })
-}
-
-fn problem_json(p: &SocpProblem) -> String {
-    let mut v = json!({
-        "n": p.n, "m": p.m, "p": p.p, "l": p.l, "q": p.q,
-        "c": p.c, "A": csc_json(&p.a), "b": p.b, "G": csc_json(&p.g), "h": p.h,
-    });
-    if let (Some(pu), Some(obj)) = (&p.p_upper, v.as_object_mut()) {
-        obj.insert("P".to_string(), csc_json(pu));
-    }
-    let mut s = serde_json::to_string(&v).unwrap_or_default();
-    s.push('\n');
-    s
-}
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -53,7 +35,7 @@ fn main() -> ExitCode {
         eprintln!("error: unknown instance `{name}` (see --list)");
         return ExitCode::from(2);
     };
-    if let Err(e) = std::fs::write(&out, problem_json(&problem)) {
+    if let Err(e) = std::fs::write(&out, problem.to_json_string()) {
         eprintln!("error: cannot write {out}: {e}");
         return ExitCode::from(1);
     }
