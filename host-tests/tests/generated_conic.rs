@@ -145,6 +145,11 @@ fn generated_crate_constants_and_setters() {
     assert_eq!(pd::DEFAULT_H.as_slice(), problem.h.as_slice());
     assert_eq!(pd::G_ROWVAL.as_slice(), problem.g.rowval.as_slice());
 
+    // `Solver::new` is a `const fn`: the solver can live in a `static`
+    static TEMPLATE: pd::Solver = pd::Solver::new();
+    assert_eq!(TEMPLATE.h(), problem.h.as_slice());
+    assert_eq!(TEMPLATE.settings().max_iter, 200);
+
     let mut s = Box::new(pd::Solver::new());
     let err = s.set_h(&[1.0; 3]).unwrap_err();
     assert_eq!((err.expected, err.found), (pd::M, 3));
@@ -196,29 +201,88 @@ fn generated_crates_build_for_bare_metal() {
         "the committed crate does not build for {TARGET}"
     );
 
-    // a single-precision variant of the same problem, outside the workspace
+    // Variants outside the workspace: single precision, and a degenerate
+    // structure (an LP without P, without equality rows and without cones).
+    let lp = SocpProblem::from_json_str(
+        r#"{"n": 2, "m": 2, "p": 0, "l": 2, "c": [1.0, 1.0],
+            "G": {"colptr": [0, 1, 2], "rowval": [0, 1], "nzval": [-1.0, -1.0]},
+            "h": [0.5, 0.25]}"#,
+    )
+    .unwrap();
+    let pdg = read_problem("powered_descent_socp.json");
+    for (name, problem, scalar) in [
+        ("powered_descent_socp_f32", &pdg, Scalar::F32),
+        ("tiny_lp", &lp, Scalar::F64),
+    ] {
+        let tmp = tempfile::tempdir().unwrap();
+        let options = EmitOptions {
+            name: name.to_string(),
+            scalar,
+            input_name: format!("{name}.json"),
+            solver_core_path: root.join("solver-core").display().to_string(),
+        };
+        let files = emit_crate(problem, &options).unwrap();
+        codegen::socp::write_crate(tmp.path(), &files).unwrap();
+        // resolve dependencies from the workspace's lock file, without the network
+        std::fs::copy(root.join("Cargo.lock"), tmp.path().join("Cargo.lock")).unwrap();
+        let status = Command::new(&cargo)
+            .current_dir(tmp.path())
+            .args(["build", "--offline", "--target", TARGET])
+            .arg("--target-dir")
+            .arg(&target_dir)
+            .status()
+            .unwrap();
+        assert!(status.success(), "{name} does not build for {TARGET}");
+    }
+}
+
+/// The single-precision crate solves its default data on the host, to the
+/// single-precision tolerances, near the double-precision optimum.
+#[test]
+#[ignore = "the f32 solve of the PDG default data ends in NumericalError after 10 iterations (solver-core single-precision robustness)"]
+fn single_precision_crate_solves() {
+    let root = workspace_root();
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string());
+    let problem = read_problem("powered_descent_socp.json");
+    let mut host = HostSolver::new(problem.clone()).unwrap();
+    let reference = host.solve();
+    assert!(reference.status.is_solved());
+
     let tmp = tempfile::tempdir().unwrap();
     let options = EmitOptions {
-        name: "powered_descent_socp_f32".to_string(),
+        name: "pdg_single".to_string(),
         scalar: Scalar::F32,
         input_name: "powered_descent_socp.json".to_string(),
         solver_core_path: root.join("solver-core").display().to_string(),
     };
-    let files = emit_crate(&read_problem("powered_descent_socp.json"), &options).unwrap();
+    let files = emit_crate(&problem, &options).unwrap();
     codegen::socp::write_crate(tmp.path(), &files).unwrap();
     let lib = std::fs::read_to_string(tmp.path().join("src/lib.rs")).unwrap();
     assert!(lib.contains("pub type Real = f32;"));
-    // resolve dependencies from the workspace's lock file, without the network
+    let test = format!(
+        "#[test]\n\
+         fn solves_default_data() {{\n\
+             let mut s = Box::new(pdg_single::Solver::new());\n\
+             let info = s.solve();\n\
+             assert!(info.status.is_solved(), \"{{:?}}\", info);\n\
+             let rel = (f64::from(info.objective) - {obj:e}).abs() / {obj:e}f64.abs();\n\
+             assert!(rel < 1e-3, \"objective {{}} vs {obj:e}\", info.objective);\n\
+         }}\n",
+        obj = reference.objective
+    );
+    std::fs::create_dir_all(tmp.path().join("tests")).unwrap();
+    std::fs::write(tmp.path().join("tests/solve.rs"), test).unwrap();
     std::fs::copy(root.join("Cargo.lock"), tmp.path().join("Cargo.lock")).unwrap();
-    let status = Command::new(&cargo)
+    let out = Command::new(&cargo)
         .current_dir(tmp.path())
-        .args(["build", "--offline", "--target", TARGET])
-        .arg("--target-dir")
-        .arg(&target_dir)
-        .status()
+        .args(["test", "--offline", "--target-dir"])
+        .arg(root.join("target/generated-conic-check"))
+        .output()
         .unwrap();
     assert!(
-        status.success(),
-        "the f32 crate does not build for {TARGET}"
+        out.status.success(),
+        "the f32 crate failed:\n{}\n{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
     );
 }
