@@ -462,6 +462,22 @@ impl SocpProblem {
                 }
             }
         };
+        if n == 0 {
+            return Err(SocpError::field("n", "must be at least 1"));
+        }
+        // vectors first: their lengths bound the sizes before any matrix
+        // storage is sized from them
+        let c = vector("c", n)?;
+        let b = vector("b", p)?;
+        let h = vector("h", m)?;
+        for (key, v, len) in [("c", &c, n), ("b", &b, p), ("h", &h, m)] {
+            if v.len() != len {
+                return Err(SocpError::field(
+                    key,
+                    format!("expected {len} entries, found {}", v.len()),
+                ));
+            }
+        }
         let problem = SocpProblem {
             n,
             m,
@@ -469,11 +485,11 @@ impl SocpProblem {
             l,
             q,
             p_upper: matrix("P", n, true)?,
-            c: vector("c", n.max(1))?,
+            c,
             a: matrix("A", p, false)?.unwrap_or_else(|| Csc::zeros(p, n)),
-            b: vector("b", p)?,
+            b,
             g: matrix("G", m, false)?.unwrap_or_else(|| Csc::zeros(m, n)),
-            h: vector("h", m)?,
+            h,
         };
         problem.check_structure()?;
         problem.check_values()?;
@@ -675,6 +691,18 @@ mod tests {
     }
 
     #[test]
+    fn huge_sizes_are_errors_not_crashes() {
+        for n in ["18446744073709551615", "1000000000000"] {
+            let text = format!(r#"{{"n": {n}, "m": 0, "p": 0, "l": 0, "c": [1]}}"#);
+            assert!(err(&text).contains("field `c`: expected"), "{}", err(&text));
+        }
+        let text = r#"{"n": 1, "m": 18446744073709551615, "p": 0, "l": 0, "c": [1], "h": []}"#;
+        assert!(err(text).contains("field `h`: expected"));
+        let text = r#"{"n": 1, "m": 1, "p": 0, "l": 0, "q": [18446744073709551615, 2], "c": [1], "h": [1]}"#;
+        assert!(err(text).contains("field `q`"));
+    }
+
+    #[test]
     fn deep_nesting_is_an_error_not_a_crash() {
         let text = "[".repeat(100_000);
         assert!(err(&text).contains("nesting deeper"));
@@ -691,7 +719,20 @@ mod tests {
             }
         }
         let replacements = [
-            "", "0", "-", "1e999", "\"", "{", "}", "[", "]", ",", "null", "9",
+            "",
+            "0",
+            "-",
+            "1e999",
+            "\"",
+            "{",
+            "}",
+            "[",
+            "]",
+            ",",
+            "null",
+            "9",
+            "18446744073709551615",
+            "1e-320",
         ];
         let mut state = 0x2545_f491_4f6c_dd1du64;
         for _ in 0..20_000 {
@@ -706,7 +747,8 @@ mod tests {
                 if let Ok(p) = SocpProblem::from_json_str(&mutated) {
                     // whatever parses is a consistent problem
                     p.check_structure().unwrap();
-                    super::super::analyze(&p).unwrap();
+                    let mut solver = super::super::HostSolver::new(p).unwrap();
+                    let _ = solver.solve();
                 }
             }
         }

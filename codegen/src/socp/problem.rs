@@ -171,12 +171,11 @@ impl Csc {
                 ),
             ));
         }
-        if self.colptr.len() != ncols + 1 {
+        if ncols.checked_add(1) != Some(self.colptr.len()) {
             return Err(SocpError::field(
                 format!("{name}.colptr"),
                 format!(
-                    "expected {} entries (columns + 1), found {}",
-                    ncols + 1,
+                    "expected {ncols} + 1 entries (columns + 1), found {}",
                     self.colptr.len()
                 ),
             ));
