@@ -109,10 +109,14 @@ prop_compose! {
         seed in any::<u64>(), n in 1usize..=30, p_frac in 0.0f64..0.7, l_frac in 0.0f64..2.0,
         q in small_cones(min_cone, 3), rank_frac in 0.2f64..=1.0, density in 0.2f64..=1.0,
     ) -> RandomSpec {
+        let p_rank = ((rank_frac * n as f64).ceil() as usize).max(1);
+        let l = (l_frac * n as f64) as usize;
+        // A singular P needs as many orthant rows as variables for a
+        // bounded optimal set.
         RandomSpec {
             seed, n, p: (p_frac * n as f64) as usize, dependent_rows: 0,
-            l: (l_frac * n as f64) as usize, q, lp: false,
-            p_rank: ((rank_frac * n as f64).ceil() as usize).max(1), density, scaling: 0.0,
+            l: if p_rank < n { l.max(n) } else { l }, q, lp: false, p_rank, density,
+            scaling: 0.0,
         }
     }
 }
