@@ -505,6 +505,31 @@ fn run_case(c: &Crate, case: &str, part: &Part, failures: &mut Vec<String>) -> V
     }
     let insns = regions.first().copied().unwrap_or(0);
     let stack = number(&out, "stack_bytes");
+    // The stack measurement must see a known buffer: at least its size, and
+    // no more than a small frame on top.
+    let probe: Vec<u64> = field(&out, "stack_probe")
+        .unwrap_or_default()
+        .split_whitespace()
+        .filter_map(|w| w.parse().ok())
+        .collect();
+    match probe.as_slice() {
+        [size, seen] if seen >= size && *seen <= size + 256 => {}
+        _ => failures.push(format!(
+            "{what}: stack probe of a known buffer reads {probe:?} (size, measured)"
+        )),
+    }
+    // SysTick under -icount shift=6 counts 1.6 ticks per instruction: an
+    // instruction count independent of the plugin.
+    let ticks: Option<u64> = field(&out, "systick")
+        .and_then(|v| v.strip_prefix("true "))
+        .and_then(|v| v.trim().parse().ok());
+    let ticks_per_insn = ticks.map(|t| t as f64 / insns.max(1) as f64);
+    if !ticks_per_insn.is_some_and(|r| (r - 1.6).abs() <= 1.6e-3) {
+        failures.push(format!(
+            "{what}: SysTick reads {ticks:?} ticks for {insns} instructions: expected 1.6 per \
+             instruction (within 0.1%)"
+        ));
+    }
     let mut v = base;
     v["fits"] = json!(true);
     v["text_bytes"] = json!(text);
@@ -513,6 +538,7 @@ fn run_case(c: &Crate, case: &str, part: &Part, failures: &mut Vec<String>) -> V
     v["storage_bytes"] = json!(number(&out, "storage_bytes"));
     v["stack_bytes"] = json!(stack);
     v["instructions"] = json!(insns);
+    v["systick_ticks_per_instruction"] = json!(ticks_per_insn);
     v["estimated_ms_at_480mhz"] = json!(insns as f64 / ESTIMATE_HZ * 1e3);
     v["status"] = json!(status);
     v["iterations"] = json!(number(&out, "iterations"));

@@ -15,6 +15,8 @@ fn main() -> ! {
     // static RAM, never on the stack.
     static mut SOLVER: case::Solver = case::Solver::new();
     let solver: &mut case::Solver = core::hint::black_box(SOLVER);
+    let ticking = harness::start_ticks();
+    let probe = harness::probe_stack();
     let (info, stack) = harness::measure(|| solver.solve());
     hprintln!("status {}", info.status.as_str());
     hprintln!("iterations {}", info.iterations);
@@ -25,6 +27,8 @@ fn main() -> ! {
     hprintln!("end-result");
     hprintln!("storage_bytes {}", case::STORAGE_BYTES);
     hprintln!("stack_bytes {}", stack.bytes);
+    hprintln!("stack_probe {} {}", harness::PROBE_BYTES, probe.bytes);
+    hprintln!("systick {} {}", ticking, stack.ticks);
     hprintln!("stack_available {}", stack.available);
     hprintln!("stack_exhausted {}", stack.exhausted);
     harness::exit(info.status.is_solved() && !stack.exhausted)

@@ -15,7 +15,9 @@
 #![deny(missing_docs)]
 
 use core::ptr::{addr_of, read_volatile, write_volatile};
-use core::sync::atomic::{AtomicU32, Ordering, compiler_fence};
+use core::sync::atomic::{AtomicBool, AtomicU32, Ordering, compiler_fence};
+use cortex_m::peripheral::{SYST, syst::SystClkSource};
+use cortex_m_rt::exception;
 
 pub use cortex_m_rt;
 pub use cortex_m_semihosting::hprintln;
@@ -83,7 +85,7 @@ fn lowest_used(top: usize) -> usize {
 
 /// What [`measure`] found besides the closure's result.
 #[derive(Clone, Copy, Debug)]
-pub struct StackUse {
+pub struct Usage {
     /// Bytes of stack the closure used below the caller's stack pointer.
     pub bytes: usize,
     /// Bytes of stack there were to use.
@@ -91,27 +93,110 @@ pub struct StackUse {
     /// True when the lowest stack word was scrubbed: the closure may have run
     /// into static RAM and the count is a lower bound.
     pub exhausted: bool,
+    /// SysTick ticks the closure took (0 when [`start_ticks`] was not called).
+    pub ticks: u64,
 }
 
-/// Runs `f` between the region markers on a freshly painted stack.
-#[inline(never)]
-pub fn measure<R>(f: impl FnOnce() -> R) -> (R, StackUse) {
+/// Runs `f` on a freshly painted stack, between the region markers when
+/// `marked`.
+#[inline(always)]
+fn painted<R>(marked: bool, f: impl FnOnce() -> R) -> (R, Usage) {
     let sp = cortex_m::register::msp::read() as usize;
     let top = sp.saturating_sub(PAINT_MARGIN);
     let bottom = addr_of!(_stack_end) as usize;
     paint(top);
     compiler_fence(Ordering::SeqCst);
-    bench_start();
+    let t0 = ticks();
+    if marked {
+        bench_start();
+    }
     let r = core::hint::black_box(f());
-    bench_stop();
+    if marked {
+        bench_stop();
+    }
+    let t1 = ticks();
     compiler_fence(Ordering::SeqCst);
     let low = lowest_used(top);
-    let use_ = StackUse {
+    let use_ = Usage {
         bytes: sp.saturating_sub(low),
         available: sp.saturating_sub(bottom),
         exhausted: low <= bottom,
+        ticks: t1.saturating_sub(t0),
     };
     (r, use_)
+}
+
+/// Runs `f` between the region markers on a freshly painted stack.
+#[inline(never)]
+pub fn measure<R>(f: impl FnOnce() -> R) -> (R, Usage) {
+    painted(true, f)
+}
+
+/// Bytes of the buffer [`probe_stack`] puts on the stack.
+pub const PROBE_BYTES: usize = 1024;
+
+#[inline(never)]
+fn probe_body() -> u32 {
+    let mut buf = [0u32; PROBE_BYTES / 4];
+    core::hint::black_box(&mut buf);
+    buf.iter().fold(0, |a, &b| a ^ b)
+}
+
+/// Measures a function that holds a [`PROBE_BYTES`] buffer on its stack
+/// (outside the marked region): a check of the stack measurement itself,
+/// which must report at least [`PROBE_BYTES`] plus a small frame.
+pub fn probe_stack() -> Usage {
+    painted(false, probe_body).1
+}
+
+/// SysTick reload value: the full 24-bit range.
+const RELOAD: u32 = 0x00FF_FFFF;
+
+/// SysTick wraps counted by the exception handler.
+static WRAPS: AtomicU32 = AtomicU32::new(0);
+
+static TICKING: AtomicBool = AtomicBool::new(false);
+
+#[exception]
+fn SysTick() {
+    WRAPS.fetch_add(1, Ordering::Relaxed);
+}
+
+/// Starts SysTick on the core clock, free running, with one interrupt per
+/// wrap so that [`ticks`] spans more than 24 bits. Returns false when the
+/// core peripherals were already taken.
+///
+/// Under QEMU with `-icount shift=6` one instruction is 64 ns of virtual
+/// time and the MPS2 boards clock SysTick at 25 MHz, so ticks are 1.6 times
+/// the instructions: a count independent of the instruction-count plugin.
+pub fn start_ticks() -> bool {
+    let Some(mut p) = cortex_m::Peripherals::take() else {
+        return false;
+    };
+    p.SYST.set_clock_source(SystClkSource::Core);
+    p.SYST.set_reload(RELOAD);
+    p.SYST.clear_current();
+    p.SYST.enable_interrupt();
+    p.SYST.enable_counter();
+    TICKING.store(true, Ordering::SeqCst);
+    true
+}
+
+/// SysTick ticks since [`start_ticks`] (0 before).
+#[inline(never)]
+pub fn ticks() -> u64 {
+    if !TICKING.load(Ordering::SeqCst) {
+        return 0;
+    }
+    loop {
+        let w0 = WRAPS.load(Ordering::SeqCst);
+        let current = SYST::get_current();
+        let w1 = WRAPS.load(Ordering::SeqCst);
+        if w0 == w1 {
+            return u64::from(w0) * (u64::from(RELOAD) + 1)
+                + u64::from(RELOAD - current.min(RELOAD));
+        }
+    }
 }
 
 /// Ends the run: exit status 0 when `ok`, 1 otherwise (QEMU with
