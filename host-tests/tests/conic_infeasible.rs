@@ -261,3 +261,73 @@ fn data_with_another_pattern_is_invalid_input() {
     *solver.problem_mut() = base;
     assert!(solver.solve().status.is_solved());
 }
+
+/// The runtime itself (not only the host wrapper) rejects data whose
+/// sparsity differs from the pattern, short workspaces and short outputs.
+#[test]
+fn runtime_rejects_mismatched_data_and_short_buffers() {
+    use solver_core::conic::{NoObserver, SolutionMut, solve};
+    let base = families::by_name("pdg_s").expect("instance");
+    let analysis = codegen::socp::analyze(&base).expect("valid structure");
+    let pattern = analysis.pattern();
+    let dims = analysis.dims();
+    let settings = Settings::default();
+    let mut work = vec![0.0; dims.workspace_len()];
+    let (mut x, mut y, mut z, mut s) = (
+        vec![0.0; base.n],
+        vec![0.0; base.p],
+        vec![0.0; base.m],
+        vec![0.0; base.m],
+    );
+    let mut run = |problem: &SocpProblem, work: &mut [f64], x: &mut [f64]| {
+        let mut out = SolutionMut {
+            x,
+            y: &mut y,
+            z: &mut z,
+            s: &mut s,
+        };
+        solve(
+            &pattern,
+            &problem.as_problem(),
+            &settings,
+            work,
+            &mut out,
+            &mut NoObserver,
+        )
+        .status
+    };
+    assert!(run(&base, &mut work, &mut x).is_solved());
+
+    // G with one entry moved to another row of the same column.
+    let mut moved = base.clone();
+    let col = (0..moved.g.ncols)
+        .find(|&j| moved.g.colptr[j + 1] - moved.g.colptr[j] == 1)
+        .expect("a column of G with one entry");
+    let k = moved.g.colptr[col];
+    moved.g.rowval[k] = (moved.g.rowval[k] + 1) % moved.g.nrows;
+    assert_eq!(run(&moved, &mut work, &mut x), Status::InvalidInput);
+
+    // A missing P.
+    let mut no_p = base.clone();
+    no_p.p_upper = None;
+    assert_eq!(run(&no_p, &mut work, &mut x), Status::InvalidInput);
+
+    // c one entry short.
+    let mut short_c = base.clone();
+    short_c.c.pop();
+    assert_eq!(run(&short_c, &mut work, &mut x), Status::InvalidInput);
+
+    // NaN in h.
+    let mut nan_h = base.clone();
+    nan_h.h[3] = f64::NAN;
+    assert_eq!(run(&nan_h, &mut work, &mut x), Status::InvalidInput);
+
+    // Workspace and output one entry short.
+    let short = dims.workspace_len() - 1;
+    assert_eq!(run(&base, &mut work[..short], &mut x), Status::InvalidInput);
+    let n = base.n;
+    assert_eq!(run(&base, &mut work, &mut x[..n - 1]), Status::InvalidInput);
+
+    // And it still solves afterwards.
+    assert!(run(&base, &mut work, &mut x).is_solved());
+}
