@@ -133,3 +133,31 @@ fn committed_powered_descent_file_is_pdg_s() {
     let problem = codegen::socp::SocpProblem::from_json_str(&text).expect("valid file");
     assert_eq!(problem, families::by_name("pdg_s").expect("instance"));
 }
+
+/// The checks can fail: Clarabel's answer with a perturbed `x`, with the
+/// opposite sign convention for `y` or `z`, or with `s` moved outside the
+/// cone is rejected.
+#[test]
+fn checks_reject_perturbed_answers() {
+    let problem = families::by_name("pdg_s").expect("instance");
+    let r = clarabel_ref::solve(&problem);
+    let ok = |x: &[f64], y: &[f64], z: &[f64], s: &[f64]| {
+        Residuals::of(&problem, x, y, z, s)
+            .check(RESIDUAL_TOL)
+            .is_ok()
+    };
+    assert!(ok(&r.x, &r.y, &r.z, &r.s));
+    let mut x = r.x.clone();
+    x[3] += 0.1;
+    assert!(!ok(&x, &r.y, &r.z, &r.s));
+    let minus_y: Vec<f64> = r.y.iter().map(|v| -v).collect();
+    assert!(!ok(&r.x, &minus_y, &r.z, &r.s));
+    let minus_z: Vec<f64> = r.z.iter().map(|v| -v).collect();
+    assert!(!ok(&r.x, &r.y, &minus_z, &r.s));
+    let mut s = r.s.clone();
+    s[0] = -1.0;
+    assert!(!ok(&r.x, &r.y, &r.z, &s));
+    let mut nan = r.x.clone();
+    nan[1] = f64::NAN;
+    assert!(!ok(&nan, &r.y, &r.z, &r.s));
+}
