@@ -181,6 +181,10 @@ fn solve(input: &Path, json: bool, repeat: usize, verbose: bool) -> ExitCode {
             dims.nnz_kkt,
             dims.nnz_l
         );
+        println!(
+            "factor      {} multiply-adds per L D L' factorization",
+            solver.analysis().factor_multiply_adds()
+        );
         println!("status      {}", info.status.as_str());
         println!("objective   {:.12e}", info.objective);
         println!("dual obj    {:.12e}", info.dual_objective);

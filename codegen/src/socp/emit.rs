@@ -25,8 +25,8 @@ pub enum Scalar {
     #[default]
     #[value(name = "f64")]
     F64,
-    /// Single precision, for FPUs without double precision; uses
-    /// [`Settings::single_precision`].
+    /// Single precision, for FPUs without double precision, with the
+    /// runtime's single-precision settings.
     #[value(name = "f32")]
     F32,
 }
