@@ -249,7 +249,12 @@ fn generate(
             let core = Path::new(env!("CARGO_MANIFEST_DIR")).join("../solver-core");
             match relative_path(out, &core) {
                 Ok(p) => p,
-                Err(e) => return bad_input(out, e),
+                Err(e) => {
+                    return bad_input(
+                        out,
+                        format!("{e} (give the dependency path with --solver-core-path)"),
+                    );
+                }
             }
         }
     };
