@@ -2,6 +2,7 @@
 //! status, objective and residual checks, plus analytic anchors of the
 //! families themselves.
 
+use codegen::socp::SocpProblem;
 use host_tests::conic_checks::{Residuals, cone_violation, norm_inf};
 use host_tests::families::{self, Size, mpc, pdg};
 use host_tests::{clarabel_ref, compare};
@@ -160,4 +161,46 @@ fn checks_reject_perturbed_answers() {
     let mut nan = r.x.clone();
     nan[1] = f64::NAN;
     assert!(!ok(&nan, &r.y, &r.z, &r.s));
+}
+
+/// Solves every problem and collects the disagreements.
+fn agree_all(problems: impl IntoIterator<Item = (String, SocpProblem)>) {
+    let failures: Vec<String> = problems
+        .into_iter()
+        .filter_map(|(name, problem)| {
+            compare::solve_and_compare(&problem, GAP_TOL, RESIDUAL_TOL)
+                .err()
+                .map(|e| format!("{name}: {e}"))
+        })
+        .collect();
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// Other seeds of the MPC, portfolio and LP families (perturbed initial
+/// state, other random data), medium-small sizes.
+#[test]
+fn seeded_variants_agree_with_clarabel() {
+    use host_tests::families::{lp, portfolio};
+    agree_all((1..=4u64).flat_map(|seed| {
+        [
+            (format!("mpc seed {seed}"), mpc::perturbed(20, seed)),
+            (
+                format!("portfolio seed {seed}"),
+                portfolio::portfolio(120, 10, 0.3, seed),
+            ),
+            (format!("lp seed {seed}"), lp::transport(12, 15, seed)),
+        ]
+    }));
+}
+
+/// Perturbed initial states of the powered-descent family (30 intervals).
+#[test]
+#[ignore = "solver-core: seeds 1-3 end Solved with |s'z| = 4e-4..9e-4 (pointing-cone multipliers near 2e-6 with interior slacks) and a 2000x larger dual residual than Clarabel's"]
+fn seeded_powered_descent_variants_agree_with_clarabel() {
+    agree_all((1..=4u64).map(|seed| {
+        (
+            format!("pdg seed {seed}"),
+            pdg::PoweredDescent::mars(30, seed).problem(),
+        )
+    }));
 }
