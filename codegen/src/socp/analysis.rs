@@ -474,13 +474,15 @@ mod tests {
         Csc::from_triplets(nrows, ncols, &t)
     }
 
-    fn random_problem(rng: &mut Rng) -> SocpProblem {
-        let n = 1 + rng.below(12);
-        let p = rng.below(4);
-        let l = rng.below(5);
+    /// A random problem; `scale` multiplies the sizes (1 gives KKT
+    /// dimensions up to about 30).
+    fn random_problem(rng: &mut Rng, scale: usize) -> SocpProblem {
+        let n = 1 + rng.below(12 * scale);
+        let p = rng.below(4 * scale);
+        let l = rng.below(5 * scale);
         let mut q = Vec::new();
-        for _ in 0..rng.below(3) {
-            q.push(1 + rng.below(4));
+        for _ in 0..rng.below(3 * scale) {
+            q.push(1 + rng.below(4 + scale));
         }
         let m = l + q.iter().sum::<usize>();
         let density = 0.1 + 0.4 * (rng.unit() + 1.0) / 2.0;
@@ -569,8 +571,9 @@ mod tests {
     #[test]
     fn random_patterns_match_dense_factorization() {
         let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
-        for case in 0..300 {
-            let prob = random_problem(&mut rng);
+        for case in 0..330 {
+            // the last cases are larger (KKT dimensions up to about 150)
+            let prob = random_problem(&mut rng, if case < 300 { 1 } else { 5 });
             let ordering = match case % 3 {
                 0 => Ordering::Amd,
                 1 => Ordering::Natural,
@@ -669,7 +672,7 @@ mod tests {
     #[test]
     fn rejects_bad_permutation() {
         let mut rng = Rng(7);
-        let prob = random_problem(&mut rng);
+        let prob = random_problem(&mut rng, 1);
         let nk = prob.n + prob.p + prob.m;
         let bad = Ordering::Given(vec![0; nk]);
         assert!(matches!(
