@@ -831,7 +831,12 @@ fn cargo_toml(options: &EmitOptions) -> String {
     )
 }
 
-fn readme(problem: &SocpProblem, analysis: &KktAnalysis, options: &EmitOptions) -> String {
+fn readme(
+    problem: &SocpProblem,
+    analysis: &KktAnalysis,
+    options: &EmitOptions,
+    lib_lines: usize,
+) -> String {
     let d = analysis.dims();
     let name = &options.name;
     let lib = name.replace('-', "_");
@@ -860,6 +865,7 @@ fn readme(problem: &SocpProblem, analysis: &KktAnalysis, options: &EmitOptions) 
          | scalar | `{scalar}` |\n\
          | `STORAGE_BYTES` (size of `Solver`, 64-bit target) | {bytes} |\n\
          | structural hash | `{hash:#018x}` |\n\
+         | lines of `src/lib.rs` | {lib_lines} |\n\
          \n\
          ## API\n\
          \n\
@@ -917,7 +923,7 @@ pub fn emit_crate(
         },
         CrateFile {
             path: PathBuf::from("README.md"),
-            contents: readme(problem, &analysis, options),
+            contents: readme(problem, &analysis, options, lib.lines().count()),
         },
         CrateFile {
             path: PathBuf::from("src/lib.rs"),
