@@ -12,4 +12,5 @@
 #![forbid(unsafe_code)]
 
 pub mod problem;
+pub mod scvx;
 pub mod socp;

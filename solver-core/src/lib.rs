@@ -15,6 +15,8 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod conic;
+pub mod discretize;
 pub mod float;
+pub mod scvx;
 
 pub use float::Float;

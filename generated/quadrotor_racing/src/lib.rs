@@ -5,3 +5,4 @@
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
 pub mod model;
+pub mod solver;
