@@ -230,3 +230,47 @@ fn committed_problem_file_solves() {
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["status"], "Solved");
 }
+
+#[test]
+fn regenerate_finds_stale_crates_and_rewrites_them() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::create_dir_all(dir.path().join("problems")).unwrap();
+    write(&dir.path().join("problems"), "small.json", SMALL);
+    let crate_dir = dir.path().join("small_socp");
+    trajgen()
+        .args(["socp", "generate", "--name", "small_socp", "--input"])
+        .arg(dir.path().join("problems/small.json"))
+        .arg("--out")
+        .arg(&crate_dir)
+        .assert()
+        .success();
+    let check = || {
+        trajgen()
+            .args(["socp", "regenerate", "--check", "--dir"])
+            .arg(dir.path())
+            .output()
+            .unwrap()
+    };
+    let out = check();
+    assert_eq!(out.status.code(), Some(0));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("small_socp: up to date"));
+
+    let lib = crate_dir.join("src/lib.rs");
+    let original = std::fs::read_to_string(&lib).unwrap();
+    std::fs::write(
+        &lib,
+        original.replace("pub const N: usize = 2;", "pub const N: usize = 3;"),
+    )
+    .unwrap();
+    let out = check();
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("small_socp: differs"));
+
+    trajgen()
+        .args(["socp", "regenerate", "--dir"])
+        .arg(dir.path())
+        .assert()
+        .success();
+    assert_eq!(std::fs::read_to_string(&lib).unwrap(), original);
+    assert_eq!(check().status.code(), Some(0));
+}

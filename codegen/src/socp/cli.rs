@@ -5,7 +5,9 @@
 //! or malformed file, bad arguments), with the message on stderr naming the
 //! file and the field.
 
-use super::emit::{EmitOptions, Scalar, emit_crate, relative_path, write_crate};
+use super::emit::{
+    EmitOptions, GeneratedCrate, Scalar, conic_crates_in, emit_crate, relative_path, write_crate,
+};
 use super::error::SocpError;
 use super::host::HostSolver;
 use super::problem::SocpProblem;
@@ -53,6 +55,18 @@ pub enum SocpCommand {
         #[arg(long)]
         solver_core_path: Option<String>,
     },
+    /// Regenerate every conic crate under a directory (each `DIR/*/` whose
+    /// `src/lib.rs` header says `trajgen socp generate`) from
+    /// `DIR/problems/<input>`, or with `--check` only report the crates whose
+    /// files differ (exit code 1).
+    Regenerate {
+        /// Directory holding the generated crates and `problems/`.
+        #[arg(long, default_value = "generated")]
+        dir: PathBuf,
+        /// Compare instead of writing.
+        #[arg(long)]
+        check: bool,
+    },
 }
 
 /// Runs one subcommand; returns the process exit code.
@@ -71,6 +85,7 @@ pub fn run(cmd: SocpCommand) -> ExitCode {
             scalar,
             solver_core_path,
         } => generate(&input, &out, name, scalar, solver_core_path),
+        SocpCommand::Regenerate { dir, check } => regenerate(&dir, check),
     }
 }
 
@@ -228,6 +243,65 @@ fn crate_name_from(path: &Path) -> String {
     name
 }
 
+fn default_solver_core_path(out: &Path) -> Result<String, String> {
+    let core = Path::new(env!("CARGO_MANIFEST_DIR")).join("../solver-core");
+    relative_path(out, &core)
+        .map_err(|e| format!("{e} (give the dependency path with --solver-core-path)"))
+}
+
+fn regenerate(dir: &Path, check: bool) -> ExitCode {
+    let crates = match conic_crates_in(dir) {
+        Ok(c) => c,
+        Err(e) => return bad_input(dir, e),
+    };
+    let mut stale = 0usize;
+    for GeneratedCrate { path, options } in &crates {
+        let input = dir.join("problems").join(&options.input_name);
+        let problem = match read_problem(&input) {
+            Ok(p) => p,
+            Err(e) => {
+                eprintln!("error: {e}");
+                return ExitCode::from(2);
+            }
+        };
+        let mut options = options.clone();
+        options.solver_core_path = match default_solver_core_path(path) {
+            Ok(p) => p,
+            Err(e) => return bad_input(path, e),
+        };
+        let files = match emit_crate(&problem, &options) {
+            Ok(f) => f,
+            Err(e) => return bad_input(&input, e),
+        };
+        let differs = files.iter().any(|f| {
+            std::fs::read(path.join(&f.path)).ok().as_deref() != Some(f.contents.as_bytes())
+        });
+        if differs {
+            stale += 1;
+        }
+        if check {
+            let state = if differs { "differs" } else { "up to date" };
+            println!("{}: {state}", path.display());
+        } else if differs {
+            if let Err(e) = write_crate(path, &files) {
+                eprintln!("error: {}: cannot write the crate: {e}", path.display());
+                return ExitCode::from(2);
+            }
+            println!("{}: regenerated", path.display());
+        } else {
+            println!("{}: up to date", path.display());
+        }
+    }
+    if crates.is_empty() {
+        eprintln!("no conic crates found under {}", dir.display());
+    }
+    if check && stale > 0 {
+        ExitCode::from(1)
+    } else {
+        ExitCode::SUCCESS
+    }
+}
+
 fn generate(
     input: &Path,
     out: &Path,
@@ -245,18 +319,10 @@ fn generate(
     let name = name.unwrap_or_else(|| crate_name_from(input));
     let solver_core_path = match solver_core_path {
         Some(p) => p,
-        None => {
-            let core = Path::new(env!("CARGO_MANIFEST_DIR")).join("../solver-core");
-            match relative_path(out, &core) {
-                Ok(p) => p,
-                Err(e) => {
-                    return bad_input(
-                        out,
-                        format!("{e} (give the dependency path with --solver-core-path)"),
-                    );
-                }
-            }
-        }
+        None => match default_solver_core_path(out) {
+            Ok(p) => p,
+            Err(e) => return bad_input(out, e),
+        },
     };
     let input_name = input
         .file_name()

@@ -13,8 +13,8 @@ pub use analysis::{
     KktAnalysis, Ordering, analyze, analyze_with, elimination_tree, factor_pattern,
 };
 pub use emit::{
-    CrateFile, EmitOptions, GENERATOR_VERSION, Scalar, emit_crate, emit_lib, relative_path,
-    storage_bytes, structural_hash, write_crate,
+    CrateFile, EmitOptions, GENERATOR_VERSION, GeneratedCrate, Scalar, conic_crates_in, emit_crate,
+    emit_lib, parse_header, relative_path, storage_bytes, structural_hash, write_crate,
 };
 pub use error::SocpError;
 pub use host::HostSolver;
