@@ -16,7 +16,7 @@ bin=$(rustc --print sysroot)/lib/rustlib/$(rustc -vV | sed -n 's/^host: //p')/bi
 pattern='core::panicking|panic_bounds_check|slice_index_fail|slice_(start|end)_index|unwrap_failed|expect_failed|assert_failed|rust_begin_unwind|panic_const|panic_fmt|panic_nounwind|str_index_overflow|slice_error_fail|copy_from_slice::len_mismatch'
 "$bin/llvm-objdump" -d --no-show-raw-insn -C "$elf" | awk -v pat="$pattern" '
   /^[0-9a-f]+ <.*>:$/ { fn = $0; sub(/^[0-9a-f]+ </, "", fn); sub(/>:$/, "", fn); next }
-  /\t(bl|b|b\.w|blx)\t/ {
+  /\tb[a-z.]*\t/ {
     if (fn ~ pat) next
     if (match($0, /<[^>]*>/)) {
       target = substr($0, RSTART + 1, RLENGTH - 2)
