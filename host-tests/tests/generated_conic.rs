@@ -88,10 +88,10 @@ fn regeneration_is_byte_identical() {
             let committed = std::fs::read(c.dir.join(&f.path)).unwrap_or_default();
             assert!(
                 fresh == committed,
-                "{}: {} differs from a fresh generation; regenerate with `{}`",
+                "{}: {} differs from a fresh generation; regenerate with \
+                 `cargo run -p codegen --bin trajgen -- socp regenerate`",
                 c.name,
-                f.path.display(),
-                "cargo run -p codegen --bin trajgen -- socp generate --input generated/problems/<file> --out generated/<name>"
+                f.path.display()
             );
         }
     }
