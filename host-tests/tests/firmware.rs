@@ -25,6 +25,9 @@ use std::sync::{Mutex, OnceLock};
 /// Clock used for the time estimate: an STM32H7-class part.
 const ESTIMATE_HZ: f64 = 480e6;
 
+/// Worst stack a solve may use (the firmware budget of issue 4).
+const STACK_BUDGET_BYTES: u64 = 16 * 1024;
+
 /// A board the firmware runs on.
 struct Part {
     /// Name used by the scripts and the harness features (`part-<name>`).
@@ -523,6 +526,11 @@ fn run_case(c: &Crate, case: &str, part: &Part, failures: &mut Vec<String>) -> V
     }
     let insns = regions.first().copied().unwrap_or(0);
     let stack = number(&out, "stack_bytes");
+    if stack > STACK_BUDGET_BYTES {
+        failures.push(format!(
+            "{what}: the solve uses {stack} B of stack, over the {STACK_BUDGET_BYTES} B budget"
+        ));
+    }
     // The stack measurement must see a known buffer: at least its size, and
     // no more than a small frame on top.
     let probe: Vec<u64> = field(&out, "stack_probe")
