@@ -144,6 +144,9 @@ pub struct IterationRecord<F> {
     pub defect: F,
     /// Trust-region weight used.
     pub weight: F,
+    /// Ratio of the actual to the predicted decrease of the penalized merit
+    /// for the previous step (zero on the first iteration).
+    pub ratio: F,
     /// Conic status.
     pub conic_status: conic::Status,
     /// Conic iterations.

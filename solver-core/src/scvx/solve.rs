@@ -729,14 +729,15 @@ pub fn solve<F: Float, M: Model<F>, O: Observer<F>>(
             p.ubest.copy_from_slice(u);
             p.sbest.copy_from_slice(s);
         }
-        if settings.adaptive
-            && let Some((m_prev, pred)) = prev
-        {
+        let mut ratio = F::ZERO;
+        if let Some((m_prev, pred)) = prev {
             let predicted = m_prev - pred;
             let actual = m_prev - merit;
             if predicted > F::EPSILON * (F::ONE + m_prev.abs()) {
                 let rho = actual / predicted;
-                if rho < F::from_f64(0.1) {
+                ratio = rho;
+                if !settings.adaptive {
+                } else if rho < F::from_f64(0.1) {
                     weight = (weight * settings.trust_region_factor).min(wmax);
                 } else if rho > F::from_f64(0.8) {
                     weight = (weight / settings.trust_region_factor).max(wmin);
@@ -924,6 +925,7 @@ pub fn solve<F: Float, M: Model<F>, O: Observer<F>>(
             virtual_buffer: vb,
             defect,
             weight,
+            ratio,
             conic_status: info.status,
             conic_iterations: info.iterations,
         });
