@@ -18,9 +18,13 @@ pub(crate) struct Kkt<'p, 'w, F> {
     pub d: &'w mut [F],
     pub dinv: &'w mut [F],
     pub work: &'w mut [F],
+    /// Permuted right-hand side(s), `2 nk` (two interleaved for pair solves).
     pub bperm: &'w mut [F],
+    /// Permuted solution(s), `2 nk`.
     pub xperm: &'w mut [F],
+    /// Refinement residual(s), `2 nk`.
     pub res: &'w mut [F],
+    /// Refinement candidate(s), `2 nk`.
     pub corr: &'w mut [F],
     /// Static regularization in force.
     pub eps: F,
@@ -200,20 +204,88 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
         }
     }
 
-    /// Solves `K sol = rhs` (natural ordering) with iterative refinement
-    /// against the unregularized matrix.
-    pub fn solve(&mut self, rhs: &[F], sol: &mut [F], refine: &Refine<F>) {
+    /// `res = b - K_true x` for two interleaved vectors (permuted ordering).
+    fn residual_pair(
+        pat: &KktPattern<'_>,
+        kval: &[F],
+        diag_true: &[F],
+        x: &[F],
+        b: &[F],
+        res: &mut [F],
+    ) {
+        for (r, bi) in res.iter_mut().zip(b) {
+            *r = *bi;
+        }
+        for (j, w) in pat.kkt_colptr.windows(2).enumerate() {
+            let (xa, xb) = match x.get(2 * j..2 * j + 2) {
+                Some(p) => (p[0], p[1]),
+                None => return,
+            };
+            let (Some(rows), Some(vals)) = (pat.kkt_rowval.get(w[0]..w[1]), kval.get(w[0]..w[1]))
+            else {
+                return;
+            };
+            let mut acc_a = F::ZERO;
+            let mut acc_b = F::ZERO;
+            for (r, v) in rows.iter().zip(vals) {
+                let i = *r;
+                if i == j {
+                    let d = diag_true.get(j).copied().unwrap_or(F::ZERO);
+                    acc_a += d * xa;
+                    acc_b += d * xb;
+                } else {
+                    if let Some(p) = res.get_mut(2 * i..2 * i + 2) {
+                        p[0] -= *v * xa;
+                        p[1] -= *v * xb;
+                    }
+                    if let Some(p) = x.get(2 * i..2 * i + 2) {
+                        acc_a += *v * p[0];
+                        acc_b += *v * p[1];
+                    }
+                }
+            }
+            if let Some(p) = res.get_mut(2 * j..2 * j + 2) {
+                p[0] -= acc_a;
+                p[1] -= acc_b;
+            }
+        }
+    }
+
+    /// Solves `K sol1 = rhs1` and `K sol2 = rhs2` (natural ordering) in one
+    /// pass over the factor per triangular solve, each refined as in
+    /// [`Kkt::solve`].
+    pub fn solve_pair(
+        &mut self,
+        rhs1: &[F],
+        rhs2: &[F],
+        sol1: &mut [F],
+        sol2: &mut [F],
+        refine: &Refine<F>,
+    ) {
         let pat = self.pat;
-        for (b, &i) in self.bperm.iter_mut().zip(pat.perm) {
-            *b = rhs.get(i).copied().unwrap_or(F::ZERO);
+        for (b, &i) in self.bperm.chunks_exact_mut(2).zip(pat.perm) {
+            b[0] = rhs1.get(i).copied().unwrap_or(F::ZERO);
+            b[1] = rhs2.get(i).copied().unwrap_or(F::ZERO);
         }
         for (x, b) in self.xperm.iter_mut().zip(self.bperm.iter()) {
             *x = *b;
         }
-        ldl::solve_in_place(pat, self.lx, self.dinv, self.xperm);
+        ldl::solve_pair_in_place(pat, self.lx, self.dinv, self.xperm);
         if refine.enable {
-            let normb = norm_inf(self.bperm);
-            Self::residual(
+            let norms = |v: &[F]| {
+                let mut n = [F::ZERO; 2];
+                for p in v.chunks_exact(2) {
+                    n[0] = n[0].max(p[0].abs());
+                    n[1] = n[1].max(p[1].abs());
+                }
+                n
+            };
+            let nb = norms(self.bperm);
+            let tol = [
+                refine.abstol + refine.reltol * nb[0],
+                refine.abstol + refine.reltol * nb[1],
+            ];
+            Self::residual_pair(
                 pat,
                 self.kval,
                 self.diag_true,
@@ -221,21 +293,20 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
                 self.bperm,
                 self.res,
             );
-            let mut norme = norm_inf(self.res);
+            let mut ne = norms(self.res);
+            let mut active = [ne[0] > tol[0], ne[1] > tol[1]];
             for _ in 0..refine.max_iter {
-                if !(norme > refine.abstol + refine.reltol * normb) {
+                if !active[0] && !active[1] {
                     break;
                 }
-                let last = norme;
                 for (c, r) in self.corr.iter_mut().zip(self.res.iter()) {
                     *c = *r;
                 }
-                ldl::solve_in_place(pat, self.lx, self.dinv, self.corr);
-                // candidate x + dx, residual into res
+                ldl::solve_pair_in_place(pat, self.lx, self.dinv, self.corr);
                 for (c, x) in self.corr.iter_mut().zip(self.xperm.iter()) {
                     *c += *x;
                 }
-                Self::residual(
+                Self::residual_pair(
                     pat,
                     self.kval,
                     self.diag_true,
@@ -243,22 +314,90 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
                     self.bperm,
                     self.res,
                 );
-                norme = norm_inf(self.res);
-                let ratio = last / norme;
-                if !(ratio >= refine.stop_ratio) {
-                    if ratio > F::ONE {
-                        for (x, c) in self.xperm.iter_mut().zip(self.corr.iter()) {
-                            *x = *c;
+                let new = norms(self.res);
+                for col in 0..2 {
+                    if !active[col] {
+                        continue;
+                    }
+                    let ratio = ne[col] / new[col];
+                    let accept = if ratio >= refine.stop_ratio {
+                        true
+                    } else {
+                        active[col] = false;
+                        ratio > F::ONE
+                    };
+                    if accept {
+                        for (x, c) in self
+                            .xperm
+                            .chunks_exact_mut(2)
+                            .zip(self.corr.chunks_exact(2))
+                        {
+                            x[col] = c[col];
+                        }
+                        ne[col] = new[col];
+                        if !(ne[col] > tol[col]) {
+                            active[col] = false;
                         }
                     }
-                    break;
-                }
-                for (x, c) in self.xperm.iter_mut().zip(self.corr.iter()) {
-                    *x = *c;
                 }
             }
         }
-        for (x, &i) in self.xperm.iter().zip(pat.perm) {
+        for (x, &i) in self.xperm.chunks_exact(2).zip(pat.perm) {
+            if let Some(s) = sol1.get_mut(i) {
+                *s = x[0];
+            }
+            if let Some(s) = sol2.get_mut(i) {
+                *s = x[1];
+            }
+        }
+    }
+
+    /// Solves `K sol = rhs` (natural ordering) with iterative refinement
+    /// against the unregularized matrix.
+    pub fn solve(&mut self, rhs: &[F], sol: &mut [F], refine: &Refine<F>) {
+        let pat = self.pat;
+        let nk = pat.dims.kkt_dim();
+        let (Some(bperm), Some(xperm), Some(res), Some(corr)) = (
+            self.bperm.get_mut(..nk),
+            self.xperm.get_mut(..nk),
+            self.res.get_mut(..nk),
+            self.corr.get_mut(..nk),
+        ) else {
+            return;
+        };
+        for (b, &i) in bperm.iter_mut().zip(pat.perm) {
+            *b = rhs.get(i).copied().unwrap_or(F::ZERO);
+        }
+        xperm.copy_from_slice(bperm);
+        ldl::solve_in_place(pat, self.lx, self.dinv, xperm);
+        if refine.enable {
+            let normb = norm_inf(bperm);
+            Self::residual(pat, self.kval, self.diag_true, xperm, bperm, res);
+            let mut norme = norm_inf(res);
+            for _ in 0..refine.max_iter {
+                if !(norme > refine.abstol + refine.reltol * normb) {
+                    break;
+                }
+                let last = norme;
+                corr.copy_from_slice(res);
+                ldl::solve_in_place(pat, self.lx, self.dinv, corr);
+                // candidate x + dx, its residual into res
+                for (c, x) in corr.iter_mut().zip(xperm.iter()) {
+                    *c += *x;
+                }
+                Self::residual(pat, self.kval, self.diag_true, corr, bperm, res);
+                norme = norm_inf(res);
+                let ratio = last / norme;
+                if !(ratio >= refine.stop_ratio) {
+                    if ratio > F::ONE {
+                        xperm.copy_from_slice(corr);
+                    }
+                    break;
+                }
+                xperm.copy_from_slice(corr);
+            }
+        }
+        for (x, &i) in xperm.iter().zip(pat.perm) {
             if let Some(s) = sol.get_mut(i) {
                 *s = *x;
             }

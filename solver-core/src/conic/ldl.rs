@@ -124,3 +124,65 @@ pub(crate) fn solve_in_place<F: Float>(pat: &KktPattern<'_>, lx: &[F], dinv: &[F
         }
     }
 }
+
+/// Solves `L D L' X = B` in place for two right-hand sides stored
+/// interleaved (`xx[2i]` is the first, `xx[2i + 1]` the second), so every
+/// factor entry and index is loaded once for both.
+pub(crate) fn solve_pair_in_place<F: Float>(
+    pat: &KktPattern<'_>,
+    lx: &[F],
+    dinv: &[F],
+    xx: &mut [F],
+) {
+    let nk = pat.dims.kkt_dim();
+    let Some(xx) = xx.get_mut(..2 * nk) else {
+        return;
+    };
+    let Some(colptr) = pat.l_colptr.get(..=nk) else {
+        return;
+    };
+    for (j, w) in colptr.windows(2).enumerate() {
+        let (a, b) = match xx.get(2 * j..2 * j + 2) {
+            Some(p) => (p[0], p[1]),
+            None => return,
+        };
+        if a == F::ZERO && b == F::ZERO {
+            continue;
+        }
+        let (Some(rows), Some(vals)) = (pat.l_rowval.get(w[0]..w[1]), lx.get(w[0]..w[1])) else {
+            return;
+        };
+        for (r, l) in rows.iter().zip(vals) {
+            if let Some(p) = xx.get_mut(2 * *r..2 * *r + 2) {
+                p[0] -= *l * a;
+                p[1] -= *l * b;
+            }
+        }
+    }
+    for (p, d) in xx.chunks_exact_mut(2).zip(dinv) {
+        p[0] *= *d;
+        p[1] *= *d;
+    }
+    for j in (0..nk).rev() {
+        let (Some(&c0), Some(&c1)) = (colptr.get(j), colptr.get(j + 1)) else {
+            return;
+        };
+        let (Some(rows), Some(vals)) = (pat.l_rowval.get(c0..c1), lx.get(c0..c1)) else {
+            return;
+        };
+        let (mut a, mut b) = match xx.get(2 * j..2 * j + 2) {
+            Some(p) => (p[0], p[1]),
+            None => return,
+        };
+        for (r, l) in rows.iter().zip(vals) {
+            if let Some(p) = xx.get(2 * *r..2 * *r + 2) {
+                a -= *l * p[0];
+                b -= *l * p[1];
+            }
+        }
+        if let Some(p) = xx.get_mut(2 * j..2 * j + 2) {
+            p[0] = a;
+            p[1] = b;
+        }
+    }
+}

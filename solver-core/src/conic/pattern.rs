@@ -119,15 +119,15 @@ impl ConicDims {
         let mt = self.p + self.m;
         let nk = self.kkt_dim();
         // iterate, step, constant-rhs solution, residuals and scratch
-        let vectors = 6 * n + 10 * mt + 2 * nk;
+        let vectors = 6 * n + 10 * mt + 4 * nk;
         // scaled data copies
         let data = self.nnz_p + self.nnz_a + self.nnz_g + n + mt;
         // equilibration scalings and scratch
         let equil = 2 * n + 2 * mt;
         // cone scaling points, lambda, eta
         let cones = 2 * self.m + self.num_soc;
-        // KKT values, true diagonal, factor, pivots, and refinement vectors
-        let kkt = self.nnz_kkt + self.nnz_l + 8 * nk;
+        // KKT values, true diagonal, factor, pivots, and (paired) refinement vectors
+        let kkt = self.nnz_kkt + self.nnz_l + 12 * nk;
         vectors + data + equil + cones + kkt
     }
 

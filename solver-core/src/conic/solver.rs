@@ -360,6 +360,8 @@ fn run<F: Float, O: ConicObserver<F>>(
     let dcomp = take(&mut rest, mt)?;
     let rhs = take(&mut rest, nk)?;
     let sol = take(&mut rest, nk)?;
+    let rhs2 = take(&mut rest, nk)?;
+    let sol2 = take(&mut rest, nk)?;
     let ps = take(&mut rest, dims.nnz_p)?;
     let as_ = take(&mut rest, dims.nnz_a)?;
     let gs = take(&mut rest, dims.nnz_g)?;
@@ -380,10 +382,10 @@ fn run<F: Float, O: ConicObserver<F>>(
         d: take(&mut rest, nk)?,
         dinv: take(&mut rest, nk)?,
         work: take(&mut rest, nk)?,
-        bperm: take(&mut rest, nk)?,
-        xperm: take(&mut rest, nk)?,
-        res: take(&mut rest, nk)?,
-        corr: take(&mut rest, nk)?,
+        bperm: take(&mut rest, 2 * nk)?,
+        xperm: take(&mut rest, 2 * nk)?,
+        res: take(&mut rest, 2 * nk)?,
+        corr: take(&mut rest, 2 * nk)?,
         eps: zero,
     };
     let refine = Refine {
@@ -637,23 +639,11 @@ fn run<F: Float, O: ConicObserver<F>>(
             break;
         }
 
-        // constant right-hand side [-q; b]
-        for (r, q) in rhs.iter_mut().zip(qs) {
+        // constant right-hand side [-q; b], solved together with the affine step
+        for (r, q) in rhs2.iter_mut().zip(qs) {
             *r = -*q;
         }
-        copy(bh, rhs.get_mut(n..)?);
-        kkt.solve(rhs, sol, &refine);
-        copy(sol.get(..n)?, x1);
-        copy(sol.get(n..)?, z1);
-        let tau_den = kappa / tau - dot(qs, x1) - dot(bh, z1) + xpx / (tau * tau)
-            - (dot(px, x1) + dot(px, x1)) / tau;
-        if !(tau_den > zero) || !tau_den.is_finite() {
-            status = check_termination(&meas, st, true)
-                .filter(|s_| *s_ == Status::AlmostSolved)
-                .unwrap_or(Status::NumericalError);
-            iterations = iter;
-            break;
-        }
+        copy(bh, rhs2.get_mut(n..)?);
 
         // affine complementarity target: lambda o lambda, tau kappa
         {
@@ -663,6 +653,7 @@ fn run<F: Float, O: ConicObserver<F>>(
         let mut dkappa_rhs = tau * kappa;
         let mut sigma = zero;
         let mut alpha = zero;
+        let mut tau_den = zero;
         for phase in 0..2 {
             let eta_step = if phase == 0 { one } else { one - sigma };
             // zt1 = lambda \ d_s ; zt2 = W zt1 (= d~_s)
@@ -682,7 +673,18 @@ fn run<F: Float, O: ConicObserver<F>>(
                         zero
                     };
             }
-            kkt.solve(rhs, sol, &refine);
+            if phase == 0 {
+                kkt.solve_pair(rhs, rhs2, sol, sol2, &refine);
+                copy(sol2.get(..n)?, x1);
+                copy(sol2.get(n..)?, z1);
+                tau_den = kappa / tau - dot(qs, x1) - dot(bh, z1) + xpx / (tau * tau)
+                    - (dot(px, x1) + dot(px, x1)) / tau;
+                if !(tau_den > zero) || !tau_den.is_finite() {
+                    break;
+                }
+            } else {
+                kkt.solve(rhs, sol, &refine);
+            }
             let x2 = sol.get(..n)?;
             let z2 = sol.get(n..)?;
             let dtau = (eta_step * rtau - dkappa_rhs / tau
@@ -735,6 +737,13 @@ fn run<F: Float, O: ConicObserver<F>>(
                 tau += alpha * dtau;
                 kappa += alpha * dkappa;
             }
+        }
+        if !(tau_den > zero) || !tau_den.is_finite() {
+            status = check_termination(&meas, st, true)
+                .filter(|s_| *s_ == Status::AlmostSolved)
+                .unwrap_or(Status::NumericalError);
+            iterations = iter;
+            break;
         }
         last_step = alpha;
         last_sigma = sigma;
