@@ -1,6 +1,7 @@
 //! `trajgen socp` as a process: output formats and exit codes.
 
 use assert_cmd::Command;
+use codegen::socp::{HostSolver, SocpProblem};
 use std::path::{Path, PathBuf};
 
 fn problems_dir() -> PathBuf {
@@ -229,6 +230,40 @@ fn committed_problem_file_solves() {
     assert_eq!(out.status.code(), Some(0));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["status"], "Solved");
+
+    // the printed numbers are exactly those of the library's host solver
+    // (host-tests checks the generated crate against the same solver)
+    let text = std::fs::read_to_string(&input).unwrap();
+    let mut host = HostSolver::new(SocpProblem::from_json_str(&text).unwrap()).unwrap();
+    let info = host.solve();
+    assert_eq!(v["iterations"].as_u64(), Some(info.iterations as u64));
+    // read the numbers with the correctly rounded std parser (serde_json's
+    // default float parser may differ in the last bit)
+    let stdout = String::from_utf8(out.stdout).unwrap();
+    let array = |key: &str| -> Vec<f64> {
+        let start = stdout.find(&format!("\"{key}\":[")).unwrap() + key.len() + 4;
+        let end = start + stdout[start..].find(']').unwrap();
+        let body = &stdout[start..end];
+        if body.is_empty() {
+            return Vec::new();
+        }
+        body.split(',').map(|t| t.parse().unwrap()).collect()
+    };
+    let objective: f64 = {
+        let start = stdout.find("\"objective\":").unwrap() + "\"objective\":".len();
+        let len = stdout[start..].find([',', '}']).unwrap();
+        stdout[start..start + len].parse().unwrap()
+    };
+    assert_eq!(objective.to_bits(), info.objective.to_bits());
+    for (key, want) in [("x", host.x()), ("y", host.y()), ("z", host.z())] {
+        let got = array(key);
+        let same = got.len() == want.len()
+            && got
+                .iter()
+                .zip(want)
+                .all(|(a, b)| a.to_bits() == b.to_bits());
+        assert!(same, "`{key}` printed by trajgen differs from HostSolver");
+    }
 }
 
 #[test]
