@@ -6,3 +6,4 @@ pub mod compare;
 pub mod conic_checks;
 pub mod families;
 pub mod interp_dual;
+pub mod scvx_check;

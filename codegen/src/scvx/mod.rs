@@ -650,8 +650,8 @@ fn solver_tokens(model: &Model, st: &ScvxStructure) -> TokenStream {
             #params_body
         }
 
-        /// The model evaluated at a parameter set.
-        struct Eval<'a>(&'a model::Params);
+        /// The model at a parameter set, as the SCvx runtime evaluates it.
+        pub struct Eval<'a>(pub &'a model::Params);
 
         impl Dynamics<Real> for Eval<'_> {
             fn eval(&self, x: &[Real], u: &[Real], s: Real, f: &mut [Real], a: &mut [Real], b: &mut [Real], ds: &mut [Real]) -> bool {

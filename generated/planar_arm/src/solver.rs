@@ -2229,8 +2229,8 @@ impl<T: AllFinite, const K: usize> AllFinite for [T; K] {
 fn params_finite(p: &model::Params) -> bool {
     p.target.all_finite() && p.floor.all_finite()
 }
-/// The model evaluated at a parameter set.
-struct Eval<'a>(&'a model::Params);
+/// The model at a parameter set, as the SCvx runtime evaluates it.
+pub struct Eval<'a>(pub &'a model::Params);
 impl Dynamics<Real> for Eval<'_> {
     fn eval(
         &self,

@@ -1380,8 +1380,8 @@ fn params_finite(p: &model::Params) -> bool {
     let _ = p;
     true
 }
-/// The model evaluated at a parameter set.
-struct Eval<'a>(&'a model::Params);
+/// The model at a parameter set, as the SCvx runtime evaluates it.
+pub struct Eval<'a>(pub &'a model::Params);
 impl Dynamics<Real> for Eval<'_> {
     fn eval(
         &self,

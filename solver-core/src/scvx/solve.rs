@@ -899,7 +899,9 @@ pub fn solve<F: Float, M: Model<F>, O: Observer<F>>(
             for i in 0..nx {
                 let a = at(ox, lay.vcol(k, i, false));
                 let b = at(ox, lay.vcol(k, i, true));
-                vc += a.abs() + b.abs();
+                // only the difference enters the dynamics; the common part
+                // of the split is interior-point slack
+                vc += (a - b).abs();
                 vc_max = vc_max.max((a - b).abs() * p.sx[i]);
             }
         }
