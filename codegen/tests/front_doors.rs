@@ -45,6 +45,7 @@ fn macro_and_file_emit_identical_model_code() {
         "dubins_car",
         "rocket_descent",
         "planar_arm",
+        "obstacle_field",
     ] {
         let path = problem_path(name);
         let text = std::fs::read_to_string(&path).expect("problem file");

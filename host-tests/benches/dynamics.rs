@@ -4,7 +4,7 @@
 
 use codegen::problem::lower::Model;
 use criterion::{Criterion, criterion_group, criterion_main};
-use host_tests::interp_dual::{Point, jacobian, values};
+use host_tests::interp_dual::{Point, dynamics_jacobian, dynamics_values};
 use quadrotor_racing::model as quad;
 use std::hint::black_box;
 
@@ -65,8 +65,8 @@ fn bench(c: &mut Criterion) {
                 elem_sizes: &sizes,
                 index: 0,
             };
-            let f = values(&model.dag, &model.f, &pt);
-            let j = jacobian(&model.dag, &model.f, &pt);
+            let f = dynamics_values(&model, &pt);
+            let j = dynamics_jacobian(&model, &pt);
             black_box((f, j));
         })
     });

@@ -5,6 +5,7 @@
 
 use codegen::problem::dag::{Dag, Func, NodeId};
 use codegen::problem::interp::{Env, Scalar, eval};
+use codegen::problem::lower::Model;
 use num_dual::{Dual64, DualNum};
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
@@ -118,9 +119,33 @@ pub fn values(dag: &Dag, roots: &[NodeId], p: &Point<'_>) -> Vec<f64> {
 /// Dense Jacobian of `roots` by forward-mode dual numbers, one pass per
 /// variable: columns ordered states, controls, dilation; `jac[r][c]`.
 pub fn jacobian(dag: &Dag, roots: &[NodeId], p: &Point<'_>) -> Vec<Vec<f64>> {
+    jacobian_of(p, |env| eval(dag, roots, env))
+}
+
+/// Values of the lowered dynamics `s * f` (loop terms over parameter
+/// arrays included).
+pub fn dynamics_values(model: &Model, p: &Point<'_>) -> Vec<f64> {
+    let env = Env {
+        x: p.x,
+        u: p.u,
+        s: p.s,
+        params: p.params,
+        elem_sizes: p.elem_sizes,
+        index: p.index,
+    };
+    model.eval_f(&env)
+}
+
+/// Dense Jacobian of the lowered dynamics by dual numbers (loop terms
+/// included); columns ordered states, controls, dilation.
+pub fn dynamics_jacobian(model: &Model, p: &Point<'_>) -> Vec<Vec<f64>> {
+    jacobian_of(p, |env| model.eval_f(env))
+}
+
+fn jacobian_of(p: &Point<'_>, f: impl Fn(&Env<'_, Dual>) -> Vec<Dual>) -> Vec<Vec<f64>> {
     let (nx, nu) = (p.x.len(), p.u.len());
     let nv = nx + nu + 1;
-    let mut jac = vec![vec![0.0; nv]; roots.len()];
+    let mut jac: Vec<Vec<f64>> = Vec::new();
     for j in 0..nv {
         let seed = |k: usize, v: f64| Dual(Dual64::new(v, if k == j { 1.0 } else { 0.0 }));
         let x: Vec<Dual> = p.x.iter().enumerate().map(|(k, &v)| seed(k, v)).collect();
@@ -137,7 +162,11 @@ pub fn jacobian(dag: &Dag, roots: &[NodeId], p: &Point<'_>) -> Vec<Vec<f64>> {
             elem_sizes: p.elem_sizes,
             index: p.index,
         };
-        for (r, d) in eval(dag, roots, &env).into_iter().enumerate() {
+        let out = f(&env);
+        if jac.is_empty() {
+            jac = vec![vec![0.0; nv]; out.len()];
+        }
+        for (r, d) in out.into_iter().enumerate() {
             jac[r][j] = d.0.eps;
         }
     }

@@ -4,7 +4,7 @@
 //! the emitted dynamics, at hundreds of random points per model.
 
 use codegen::problem::lower::Model;
-use host_tests::interp_dual::{Point, jacobian, values};
+use host_tests::interp_dual::{Point, dynamics_jacobian, dynamics_values, jacobian, values};
 
 const POINTS: usize = 300;
 /// Dual numbers and the emitted symbolic derivatives differ only by rounding.
@@ -101,8 +101,8 @@ macro_rules! model_test {
                 g::dynamics(&x, &u, s, &p, &mut f_only);
                 assert_eq!(f, f_only, "dynamics and dynamics_jacobians disagree on f");
                 let pt = Point { x: &x, u: &u, s, params: &params, elem_sizes: &sizes, index: 0 };
-                let fi = values(&model.dag, &model.f, &pt);
-                let jd = jacobian(&model.dag, &model.f, &pt);
+                let fi = dynamics_values(&model, &pt);
+                let jd = dynamics_jacobian(&model, &pt);
                 let ad = dense(&g::A_ROWS, &g::A_COLS, &a, g::NX, g::NX);
                 let bd = dense(&g::B_ROWS, &g::B_COLS, &b, g::NX, g::NU);
                 for r in 0..g::NX {
@@ -341,4 +341,75 @@ fn gate_constraint_is_a_convex_infinity_norm_cone_at_the_gate_nodes() {
     x[0] += 1e-4;
     assert!(g::constraint_gate(&x, &[0.0; g::NU], &p, 3, &mut c));
     assert!((c[1] - 1.0).abs() < 1e-9);
+}
+
+/// The keep-out sum over 1000 obstacles is one loop in the emitted code;
+/// its Jacobian rows match dual numbers at points inside obstacles, where
+/// the penalty is active.
+#[test]
+fn obstacle_field_loop_jacobian() {
+    use obstacle_field::model as g;
+    let model = load("obstacle_field");
+    assert_eq!(model.loops.len(), 1);
+    assert_eq!(model.loops[0].count, 1000);
+    check_sparsity(&g::A_ROWS, &g::A_COLS, g::NX, g::NX);
+    let (params, sizes) = model.param_defaults();
+    let p = g::Params::DEFAULT;
+    let mut rng = Rng(0x0bad_5eed_1234_5678);
+    let mut active = 0;
+    for _ in 0..40 {
+        let k = (rng.next() * 1000.0) as usize % 1000;
+        let mut x = [0.0; g::NX];
+        for j in 0..3 {
+            x[j] = p.centers[k][j] + 0.5 * p.radii[k] * (2.0 * rng.next() - 1.0);
+        }
+        for j in 3..g::NX {
+            x[j] = 2.0 * rng.next() - 1.0;
+        }
+        let u = [25.0 * (2.0 * rng.next() - 1.0), 3.0, -21.0];
+        let s = 1.0 + 9.0 * rng.next();
+        let (mut f, mut a, mut b, mut ds) =
+            ([0.0; g::NX], [0.0; g::A_NNZ], [0.0; g::B_NNZ], [0.0; g::NX]);
+        g::dynamics_jacobians(&x, &u, s, &p, &mut f, &mut a, &mut b, &mut ds);
+        let pt = Point {
+            x: &x,
+            u: &u,
+            s,
+            params: &params,
+            elem_sizes: &sizes,
+            index: 0,
+        };
+        let fi = dynamics_values(&model, &pt);
+        let jd = dynamics_jacobian(&model, &pt);
+        let ad = dense(&g::A_ROWS, &g::A_COLS, &a, g::NX, g::NX);
+        let bd = dense(&g::B_ROWS, &g::B_COLS, &b, g::NX, g::NU);
+        let row = g::STATE_CTCS_PATH.start;
+        if jd[row][..3].iter().any(|&d| d != 0.0) {
+            active += 1;
+        }
+        for r in 0..g::NX {
+            assert!(
+                close(f[r], fi[r], DUAL_TOL),
+                "f[{r}]: {} vs {}",
+                f[r],
+                fi[r]
+            );
+            for c in 0..g::NX {
+                assert!(
+                    close(ad[r][c], jd[r][c], DUAL_TOL),
+                    "a[{r}][{c}]: {} vs {}",
+                    ad[r][c],
+                    jd[r][c]
+                );
+            }
+            for c in 0..g::NU {
+                assert!(close(bd[r][c], jd[r][g::NX + c], DUAL_TOL), "b[{r}][{c}]");
+            }
+            assert!(close(ds[r], jd[r][g::NX + g::NU], DUAL_TOL), "ds[{r}]");
+        }
+    }
+    assert!(
+        active >= 30,
+        "the keep-out term was active at only {active} points"
+    );
 }

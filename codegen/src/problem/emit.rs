@@ -76,32 +76,121 @@ pub struct OpCounts {
     pub after_cse: usize,
 }
 
-/// The dynamics and its Jacobians as emitted: f, A, B, dilation column.
+/// The dynamics and its Jacobians as emitted: f, A, B, dilation column,
+/// plus the terms summed in loops over parameter arrays.
 pub struct DynamicsParts {
-    /// `s * f`.
+    /// `s * f` without the loop terms.
     pub f: Vec<NodeId>,
-    /// `df/dx`.
+    /// `df/dx` (the pattern includes the loop terms' entries).
     pub a: Sparse,
     /// `df/du`.
     pub b: Sparse,
     /// `df/ds`.
     pub ds: Vec<NodeId>,
+    /// Loop terms with their derivatives.
+    pub loops: Vec<LoopParts>,
+}
+
+/// One loop term and its derivatives, as entries of the shared patterns.
+pub struct LoopParts {
+    /// Row of `f`.
+    pub row: usize,
+    /// Array length.
+    pub count: usize,
+    /// The summand.
+    pub term: NodeId,
+    /// (entry of `a`, derivative) pairs.
+    pub a: Vec<(usize, NodeId)>,
+    /// (entry of `b`, derivative) pairs.
+    pub b: Vec<(usize, NodeId)>,
+    /// Derivative with respect to the dilation.
+    pub ds: NodeId,
+}
+
+fn merge_pattern(base: &Sparse, extra: &[(usize, usize)], zero: NodeId) -> Sparse {
+    let mut map: std::collections::BTreeMap<(usize, usize), NodeId> = base
+        .rows
+        .iter()
+        .zip(&base.cols)
+        .zip(&base.values)
+        .map(|((&r, &c), &v)| ((r, c), v))
+        .collect();
+    for &rc in extra {
+        map.entry(rc).or_insert(zero);
+    }
+    let mut out = Sparse::default();
+    for ((r, c), v) in map {
+        out.rows.push(r);
+        out.cols.push(c);
+        out.values.push(v);
+    }
+    out
+}
+
+fn entry_index(s: &Sparse, r: usize, c: usize) -> usize {
+    s.rows
+        .iter()
+        .zip(&s.cols)
+        .position(|(&a, &b)| a == r && b == c)
+        .unwrap_or(0)
 }
 
 /// Differentiates the lowered dynamics.
 pub fn dynamics_parts(model: &Model, dag: &mut Dag) -> DynamicsParts {
-    let a = jacobian(dag, &model.f, &model.state_leaves());
-    let b = jacobian(dag, &model.f, &model.control_leaves());
+    let xs = model.state_leaves();
+    let us = model.control_leaves();
+    let a0 = jacobian(dag, &model.f, &xs);
+    let b0 = jacobian(dag, &model.f, &us);
     let ds = model
         .f
         .iter()
         .map(|&e| dag.diff(e, Leaf::Dilation))
+        .collect();
+    let mut raw = Vec::new();
+    for l in &model.loops {
+        let ja = jacobian(dag, &[l.term], &xs);
+        let jb = jacobian(dag, &[l.term], &us);
+        let d = dag.diff(l.term, Leaf::Dilation);
+        raw.push((l, ja, jb, d));
+    }
+    let zero = dag.constant(0.0);
+    let extra_a: Vec<(usize, usize)> = raw
+        .iter()
+        .flat_map(|(l, ja, _, _)| ja.cols.iter().map(move |&c| (l.row, c)))
+        .collect();
+    let extra_b: Vec<(usize, usize)> = raw
+        .iter()
+        .flat_map(|(l, _, jb, _)| jb.cols.iter().map(move |&c| (l.row, c)))
+        .collect();
+    let a = merge_pattern(&a0, &extra_a, zero);
+    let b = merge_pattern(&b0, &extra_b, zero);
+    let loops = raw
+        .into_iter()
+        .map(|(l, ja, jb, d)| LoopParts {
+            row: l.row,
+            count: l.count,
+            term: l.term,
+            a: ja
+                .cols
+                .iter()
+                .zip(&ja.values)
+                .map(|(&c, &v)| (entry_index(&a, l.row, c), v))
+                .collect(),
+            b: jb
+                .cols
+                .iter()
+                .zip(&jb.values)
+                .map(|(&c, &v)| (entry_index(&b, l.row, c), v))
+                .collect(),
+            ds: d,
+        })
         .collect();
     DynamicsParts {
         f: model.f.clone(),
         a,
         b,
         ds,
+        loops,
     }
 }
 
@@ -113,6 +202,12 @@ pub fn dynamics_op_counts(model: &Model) -> OpCounts {
     roots.extend(&p.a.values);
     roots.extend(&p.b.values);
     roots.extend(&p.ds);
+    for l in &p.loops {
+        roots.push(l.term);
+        roots.extend(l.a.iter().map(|e| e.1));
+        roots.extend(l.b.iter().map(|e| e.1));
+        roots.push(l.ds);
+    }
     let (before, after) = dag.op_counts(&roots);
     OpCounts {
         before_cse: before,
@@ -302,6 +397,59 @@ impl FnEmitter<'_> {
         }
     }
 
+    /// A `for` loop over the parameter arrays that the summands read,
+    /// accumulating `target += value` for every output.
+    fn loop_block(&mut self, count: usize, outputs: &[(TokenStream, NodeId)]) -> TokenStream {
+        let saved_names = self.names.clone();
+        let saved_loop = std::mem::take(&mut self.loop_params);
+        let roots: Vec<NodeId> = outputs.iter().map(|(_, n)| *n).collect();
+        let mut lets = Vec::new();
+        for id in self.dag.topo(&roots) {
+            let op = self.dag.get(id);
+            if matches!(op, Op::Const(_) | Op::Leaf(_)) || self.names.contains_key(&id) {
+                continue;
+            }
+            let e = self.expr(op);
+            let name = format_ident!("t{}", self.names.len());
+            lets.push(quote!(let #name: Real = #e;));
+            self.names.insert(id, name);
+        }
+        let stores: Vec<TokenStream> = outputs
+            .iter()
+            .map(|(t, n)| {
+                let v = self.operand(*n);
+                quote!(#t += #v;)
+            })
+            .collect();
+        let params: Vec<u32> = self.loop_params.iter().copied().collect();
+        let mut iter: Option<TokenStream> = None;
+        let mut pat: Option<TokenStream> = None;
+        for &pi in &params {
+            let p = &self.model.params[pi as usize];
+            let (field, local) = (ident(&p.name), format_ident!("elem_{}", p.name));
+            (iter, pat) = match (iter, pat) {
+                (Some(i), Some(q)) => (
+                    Some(quote!(#i.zip(p.#field.iter()))),
+                    Some(quote!((#q, #local))),
+                ),
+                _ => (Some(quote!(p.#field.iter())), Some(quote!(#local))),
+            };
+        }
+        let n = usize_lit(count);
+        let (iter, pat) = match (iter, pat) {
+            (Some(i), Some(q)) => (i, q),
+            _ => (quote!(0..#n), quote!(_)),
+        };
+        self.names = saved_names;
+        self.loop_params = saved_loop;
+        quote! {
+            for #pat in #iter {
+                #(#lets)*
+                #(#stores)*
+            }
+        }
+    }
+
     /// Straight-line body computing `outputs` (pairs of target tokens and nodes).
     fn body(&mut self, outputs: &[(TokenStream, NodeId)]) -> TokenStream {
         let roots: Vec<NodeId> = outputs.iter().map(|(_, n)| *n).collect();
@@ -469,7 +617,16 @@ pub fn model_tokens_with(model: &Model, real: Real) -> TokenStream {
             })
             .collect();
         let body = e.body(&outs);
+        let loops: Vec<TokenStream> = parts
+            .loops
+            .iter()
+            .map(|l| {
+                let r = usize_lit(l.row);
+                e.loop_block(l.count, &[(quote!(f[#r]), l.term)])
+            })
+            .collect();
         let guard = unused_guard(&e.used, &["x", "u", "s", "p"]);
+        let body = quote!(#body #(#loops)*);
         quote! {
             /// The dilated dynamics `f = s * f(x, u, p)` (derivative with respect to normalized time).
             pub fn dynamics(x: &[Real; NX], u: &[Real; NU], s: Real, p: &Params, f: &mut [Real; NX]) {
@@ -504,7 +661,26 @@ pub fn model_tokens_with(model: &Model, real: Real) -> TokenStream {
             outs.push((quote!(ds[#k]), n));
         }
         let body = e.body(&outs);
+        let loops: Vec<TokenStream> = parts
+            .loops
+            .iter()
+            .map(|l| {
+                let r = usize_lit(l.row);
+                let mut outs = vec![(quote!(f[#r]), l.term)];
+                for &(k, v) in &l.a {
+                    let k = usize_lit(k);
+                    outs.push((quote!(a[#k]), v));
+                }
+                for &(k, v) in &l.b {
+                    let k = usize_lit(k);
+                    outs.push((quote!(b[#k]), v));
+                }
+                outs.push((quote!(ds[#r]), l.ds));
+                e.loop_block(l.count, &outs)
+            })
+            .collect();
         let guard = unused_guard(&e.used, &["x", "u", "s", "p"]);
+        let body = quote!(#body #(#loops)*);
         quote! {
             /// The dilated dynamics with its exact Jacobians: `a = df/dx` (entries at
             /// `A_ROWS[k], A_COLS[k]`), `b = df/du` (at `B_ROWS`, `B_COLS`) and the
@@ -994,7 +1170,11 @@ pub fn crate_files(model: &Model, real: Real, source_name: &str) -> Vec<(String,
     let version = env!("CARGO_PKG_VERSION");
     let name = &model.name;
     let solver = crate::scvx::solver_source(model).ok();
-    let solver_mod = solver.as_ref().map(|_| quote!(pub mod solver;));
+    let solver_mod = solver.as_ref().map(|_| {
+        quote!(
+            pub mod solver;
+        )
+    });
     let lib_tokens = {
         let doc1 = format!(
             " Generated by trajgen {version} from `{source_name}`; structural hash {hash:016x}. Do not edit: regenerate with `trajgen generate`."

@@ -11,6 +11,7 @@
 //! * Finite state bounds become CTCS terms too when `bounds_ctcs` is set.
 
 use super::dag::{Dag, Leaf, NodeId, Op};
+use super::interp::{Env, Scalar, eval};
 use super::spec::{
     Boundary, ConstraintSpec, FinalTime, ObjTerm, ParamSpec, Place, Settings, Spec, TimeSpec,
 };
@@ -84,8 +85,22 @@ pub struct Model {
     pub objective_time: f64,
     /// CTCS integral states: (group, state index).
     pub ctcs: Vec<(String, usize)>,
+    /// Terms summed over a parameter array and added to one row of `f`.
+    pub loops: Vec<LoopTerm>,
     /// Nodal constraints (path constraints are folded into `ctcs`).
     pub constraints: Vec<ConstraintSpec>,
+}
+
+/// `f[row] += sum over i < count of term(i)`, where `term` reads element `i`
+/// of parameter arrays through `Elem::Loop` leaves (dilated like `f`).
+#[derive(Debug, Clone)]
+pub struct LoopTerm {
+    /// Row of `f`.
+    pub row: usize,
+    /// Array length.
+    pub count: usize,
+    /// The summand.
+    pub term: NodeId,
 }
 
 fn square_excess(dag: &mut Dag, g: NodeId) -> NodeId {
@@ -178,12 +193,23 @@ pub fn lower(spec: &Spec) -> Model {
         }
     }
     let mut constraints = Vec::new();
+    let mut loop_terms: Vec<(String, usize, NodeId)> = Vec::new();
     for c in &spec.constraints {
         match &c.place {
             Place::Ctcs(group) => {
-                for &g in &c.map {
-                    let t = square_excess(&mut dag, g);
-                    add_term(&mut groups, group, t);
+                let terms: Vec<NodeId> =
+                    c.map.iter().map(|&g| square_excess(&mut dag, g)).collect();
+                if c.over.is_some() {
+                    // Summed over the array at run time: one loop, not copies.
+                    let t = dag.sum(&terms);
+                    loop_terms.push((group.clone(), c.count, t));
+                    if !groups.iter().any(|(n, _)| n == group) {
+                        groups.push((group.clone(), Vec::new()));
+                    }
+                } else {
+                    for t in terms {
+                        add_term(&mut groups, group, t);
+                    }
                 }
             }
             Place::Nodes(_) => constraints.push(c.clone()),
@@ -240,6 +266,18 @@ pub fn lower(spec: &Spec) -> Model {
     }
     let s = dag.leaf(Leaf::Dilation);
     let f = f_phys.iter().map(|&e| dag.mul(s, e)).collect();
+    let loops = loop_terms
+        .into_iter()
+        .map(|(g, count, t)| LoopTerm {
+            row: ctcs
+                .iter()
+                .find(|(n, _)| *n == g)
+                .map(|(_, k)| *k)
+                .unwrap_or(0),
+            count,
+            term: dag.mul(s, t),
+        })
+        .collect();
     Model {
         name: spec.name.clone(),
         settings: spec.settings.clone(),
@@ -262,6 +300,7 @@ pub fn lower(spec: &Spec) -> Model {
         objective_final,
         objective_time,
         ctcs,
+        loops,
         constraints,
     }
 }
@@ -275,6 +314,29 @@ impl Model {
     /// Control leaves.
     pub fn control_leaves(&self) -> Vec<Leaf> {
         (0..self.nu as u32).map(Leaf::Control).collect()
+    }
+
+    /// Evaluates the dilated dynamics `f` (loop terms included) with the
+    /// interpreter.
+    pub fn eval_f<S: Scalar>(&self, env: &Env<'_, S>) -> Vec<S> {
+        let mut f = eval(&self.dag, &self.f, env);
+        for l in &self.loops {
+            for i in 0..l.count {
+                let e = Env {
+                    x: env.x,
+                    u: env.u,
+                    s: env.s.clone(),
+                    params: env.params,
+                    elem_sizes: env.elem_sizes,
+                    index: i,
+                };
+                let t = eval(&self.dag, &[l.term], &e);
+                if let (Some(row), Some(t)) = (f.get_mut(l.row), t.into_iter().next()) {
+                    *row = row.clone() + t;
+                }
+            }
+        }
+        f
     }
 
     /// Flat default values of every parameter and their element sizes, as

@@ -2269,9 +2269,6 @@ fn constraint(c: &mut Checker, k: &ConstraintAst) -> R<ConstraintSpec> {
     } else {
         (form, map)
     };
-    if ctcs && over.is_some() {
-        return c.fail(k.span, "a `ctcs` constraint over a parameter array is not supported yet; write it at nodes or per element");
-    }
     Ok(ConstraintSpec {
         name: k.name.to_string(),
         over,
