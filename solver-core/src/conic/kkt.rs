@@ -168,7 +168,8 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
         Some(stats.regularized)
     }
 
-    /// `res = b - K_true x` in permuted ordering.
+    /// `res = b - K_true x` in permuted ordering. Every column of the upper
+    /// triangle ends with its diagonal, whose true value is in `diag_true`.
     fn residual(
         pat: &KktPattern<'_>,
         kval: &[F],
@@ -177,26 +178,20 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
         b: &[F],
         res: &mut [F],
     ) {
-        for (r, bi) in res.iter_mut().zip(b) {
-            *r = *bi;
-        }
+        res.copy_from_slice(b);
         for (j, w) in pat.kkt_colptr.windows(2).enumerate() {
             let xj = x.get(j).copied().unwrap_or(F::ZERO);
-            let (Some(rows), Some(vals)) = (pat.kkt_rowval.get(w[0]..w[1]), kval.get(w[0]..w[1]))
+            let off = w[1].saturating_sub(1).max(w[0]);
+            let (Some(rows), Some(vals)) = (pat.kkt_rowval.get(w[0]..off), kval.get(w[0]..off))
             else {
                 return;
             };
-            let mut acc = F::ZERO;
+            let mut acc = diag_true.get(j).copied().unwrap_or(F::ZERO) * xj;
             for (r, v) in rows.iter().zip(vals) {
-                let i = *r;
-                if i == j {
-                    acc += diag_true.get(j).copied().unwrap_or(F::ZERO) * xj;
-                } else {
-                    if let Some(ri) = res.get_mut(i) {
-                        *ri -= *v * xj;
-                    }
-                    acc += *v * x.get(i).copied().unwrap_or(F::ZERO);
+                if let Some(ri) = res.get_mut(*r) {
+                    *ri -= *v * xj;
                 }
+                acc += *v * x.get(*r).copied().unwrap_or(F::ZERO);
             }
             if let Some(rj) = res.get_mut(j) {
                 *rj -= acc;
@@ -213,35 +208,29 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
         b: &[F],
         res: &mut [F],
     ) {
-        for (r, bi) in res.iter_mut().zip(b) {
-            *r = *bi;
-        }
+        res.copy_from_slice(b);
         for (j, w) in pat.kkt_colptr.windows(2).enumerate() {
             let (xa, xb) = match x.get(2 * j..2 * j + 2) {
                 Some(p) => (p[0], p[1]),
                 None => return,
             };
-            let (Some(rows), Some(vals)) = (pat.kkt_rowval.get(w[0]..w[1]), kval.get(w[0]..w[1]))
+            let off = w[1].saturating_sub(1).max(w[0]);
+            let (Some(rows), Some(vals)) = (pat.kkt_rowval.get(w[0]..off), kval.get(w[0]..off))
             else {
                 return;
             };
-            let mut acc_a = F::ZERO;
-            let mut acc_b = F::ZERO;
+            let d = diag_true.get(j).copied().unwrap_or(F::ZERO);
+            let mut acc_a = d * xa;
+            let mut acc_b = d * xb;
             for (r, v) in rows.iter().zip(vals) {
                 let i = *r;
-                if i == j {
-                    let d = diag_true.get(j).copied().unwrap_or(F::ZERO);
-                    acc_a += d * xa;
-                    acc_b += d * xb;
-                } else {
-                    if let Some(p) = res.get_mut(2 * i..2 * i + 2) {
-                        p[0] -= *v * xa;
-                        p[1] -= *v * xb;
-                    }
-                    if let Some(p) = x.get(2 * i..2 * i + 2) {
-                        acc_a += *v * p[0];
-                        acc_b += *v * p[1];
-                    }
+                if let Some(p) = res.get_mut(2 * i..2 * i + 2) {
+                    p[0] -= *v * xa;
+                    p[1] -= *v * xb;
+                }
+                if let Some(p) = x.get(2 * i..2 * i + 2) {
+                    acc_a += *v * p[0];
+                    acc_b += *v * p[1];
                 }
             }
             if let Some(p) = res.get_mut(2 * j..2 * j + 2) {

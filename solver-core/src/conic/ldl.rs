@@ -41,11 +41,16 @@ pub(crate) fn factor<F: Float>(
     for k in 0..nk {
         let c0 = *pat.kkt_colptr.get(k)?;
         let c1 = *pat.kkt_colptr.get(k + 1)?;
-        let mut dk = F::ZERO;
-        for (r, v) in pat.kkt_rowval.get(c0..c1)?.iter().zip(kval.get(c0..c1)?) {
-            if *r == k {
-                dk = *v;
-            } else if let Some(yr) = y.get_mut(*r) {
+        // the column ends with its diagonal (checked with the pattern)
+        let last = c1.checked_sub(1)?;
+        let mut dk = *kval.get(last)?;
+        for (r, v) in pat
+            .kkt_rowval
+            .get(c0..last)?
+            .iter()
+            .zip(kval.get(c0..last)?)
+        {
+            if let Some(yr) = y.get_mut(*r) {
                 *yr = *v;
             }
         }
@@ -60,15 +65,14 @@ pub(crate) fn factor<F: Float>(
             };
             let start = *pat.l_colptr.get(j)?;
             let rows = pat.l_rowval.get(start..pos)?;
-            let (head, tail) = lx.split_at_mut_checked(pos)?;
-            let vals = head.get(start..)?;
+            let vals = lx.get(start..pos)?;
             for (r, l) in rows.iter().zip(vals) {
                 if let Some(yr) = y.get_mut(*r) {
                     *yr -= *l * yj;
                 }
             }
             let lkj = yj * *dinv.get(j)?;
-            *tail.first_mut()? = lkj;
+            *lx.get_mut(pos)? = lkj;
             dk -= lkj * yj;
         }
         if !dk.is_finite() {
