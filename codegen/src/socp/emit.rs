@@ -120,6 +120,14 @@ pub fn structural_hash(problem: &SocpProblem, analysis: &KktAnalysis) -> u64 {
     h.0
 }
 
+/// An array expression of index literals, with [`NO_PARENT`] written as the
+/// path `NO_PARENT` (the target's `usize::MAX`, 32 bits wide on many
+/// microcontrollers) so that the tables compile on every target. The
+/// emitted code must have `NO_PARENT` in scope.
+pub fn index_array(v: &[usize]) -> TokenStream {
+    usize_array(v)
+}
+
 fn usize_array(v: &[usize]) -> TokenStream {
     let items = v.iter().map(|&x| {
         if x == NO_PARENT {

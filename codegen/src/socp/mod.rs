@@ -14,7 +14,8 @@ pub use analysis::{
 };
 pub use emit::{
     CrateFile, EmitOptions, GENERATOR_VERSION, GeneratedCrate, Scalar, conic_crates_in, emit_crate,
-    emit_lib, parse_header, relative_path, storage_bytes, structural_hash, write_crate,
+    emit_lib, index_array, parse_header, relative_path, storage_bytes, structural_hash,
+    write_crate,
 };
 pub use error::SocpError;
 pub use host::HostSolver;
