@@ -1079,6 +1079,12 @@ mod tests {
     }
 
     #[test]
+    fn roots_are_written_as_no_parent() {
+        let t = index_array(&[3, NO_PARENT, 0]).to_string();
+        assert_eq!(t.replace(' ', ""), "[3,NO_PARENT,0]");
+    }
+
+    #[test]
     fn header_round_trip() {
         let options = EmitOptions {
             name: "pdg".to_string(),
