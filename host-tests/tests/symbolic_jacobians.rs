@@ -360,11 +360,11 @@ fn obstacle_field_loop_jacobian() {
     for _ in 0..40 {
         let k = (rng.next() * 1000.0) as usize % 1000;
         let mut x = [0.0; g::NX];
-        for j in 0..3 {
-            x[j] = p.centers[k][j] + 0.5 * p.radii[k] * (2.0 * rng.next() - 1.0);
-        }
-        for j in 3..g::NX {
-            x[j] = 2.0 * rng.next() - 1.0;
+        for (j, xj) in x.iter_mut().enumerate() {
+            *xj = match p.centers[k].get(j) {
+                Some(c) => c + 0.5 * p.radii[k] * (2.0 * rng.next() - 1.0),
+                None => 2.0 * rng.next() - 1.0,
+            };
         }
         let u = [25.0 * (2.0 * rng.next() - 1.0), 3.0, -21.0];
         let s = 1.0 + 9.0 * rng.next();
