@@ -195,7 +195,6 @@ fn seeded_variants_agree_with_clarabel() {
 
 /// Perturbed initial states of the powered-descent family (30 intervals).
 #[test]
-#[ignore = "solver-core: seeds 1-3 end Solved with |s'z| = 4e-4..9e-4 (pointing-cone multipliers near 2e-6 with interior slacks) and a 2000x larger dual residual than Clarabel's"]
 fn seeded_powered_descent_variants_agree_with_clarabel() {
     agree_all((1..=4u64).map(|seed| {
         (
