@@ -497,6 +497,12 @@ fn llvm_size(elf: &str) -> (u64, u64, u64) {
     (row[0], row[1], row[2])
 }
 
+/// A report row for a run that failed before it was measured.
+fn with_error(mut row: Value, error: &str) -> Value {
+    row["error"] = json!(error);
+    row
+}
+
 /// One (crate, part) run.
 fn run_case(c: &Crate, case: &str, part: &Part, failures: &mut Vec<String>) -> Value {
     let what = format!("{} on {}", c.name, part.name);
@@ -518,7 +524,7 @@ fn run_case(c: &Crate, case: &str, part: &Part, failures: &mut Vec<String>) -> V
                 return v;
             }
             failures.push(format!("{what}: build failed:\n{err}"));
-            return base;
+            return with_error(base, "build failed");
         }
     };
     let (text, data, bss) = llvm_size(&elf);
@@ -528,14 +534,14 @@ fn run_case(c: &Crate, case: &str, part: &Part, failures: &mut Vec<String>) -> V
     let code = run.status.code();
     if code == Some(124) {
         failures.push(format!("{what}: QEMU timed out; output:\n{out}"));
-        return base;
+        return with_error(base, "QEMU timed out");
     }
     if !out.contains("end-result") {
         failures.push(format!(
             "{what}: no result (exit {code:?}); output:\n{out}\n{}",
             String::from_utf8_lossy(&run.stderr)
         ));
-        return base;
+        return with_error(base, "no result");
     }
     let fw = result_lines(&out);
     let host = if c.committed && c.kind == Kind::Conic {
@@ -547,7 +553,7 @@ fn run_case(c: &Crate, case: &str, part: &Part, failures: &mut Vec<String>) -> V
                      dev-dependency of host-tests and to `registry!` in tests/firmware.rs",
                     c.name
                 ));
-                return base;
+                return with_error(base, "no in-process host entry");
             }
         }
     } else {
@@ -558,7 +564,7 @@ fn run_case(c: &Crate, case: &str, part: &Part, failures: &mut Vec<String>) -> V
             }
             Err(err) => {
                 failures.push(format!("{what}: host runner build failed:\n{err}"));
-                return base;
+                return with_error(base, "host runner build failed");
             }
         }
     };
@@ -626,6 +632,8 @@ fn run_case(c: &Crate, case: &str, part: &Part, failures: &mut Vec<String>) -> V
     v["text_bytes"] = json!(text);
     v["data_bytes"] = json!(data);
     v["bss_bytes"] = json!(bss);
+    v["flash_bytes"] = json!(text + data);
+    v["static_ram_bytes"] = json!(data + bss);
     v["storage_bytes"] = json!(number(&out, "storage_bytes"));
     v["stack_bytes"] = json!(stack);
     v["instructions"] = json!(insns);
@@ -639,12 +647,21 @@ fn run_case(c: &Crate, case: &str, part: &Part, failures: &mut Vec<String>) -> V
 
 fn table(rows: &[Value]) -> String {
     let mut s = String::from(
-        "| crate | part | scalar | .text B | .data B | .bss B | stack B | instructions | est. time at 480 MHz | status | iter | = host |\n\
-         |---|---|---|---:|---:|---:|---:|---:|---:|---|---:|---|\n",
+        "| crate | part | scalar | .text B | .data B | .bss B | flash B | static RAM B | stack B | instructions | est. time at 480 MHz | status | iter | = host |\n\
+         |---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---|\n",
     );
     for r in rows {
         let g = |k: &str| r.get(k).map_or_else(|| "-".to_string(), |v| v.to_string());
         let gs = |k: &str| r.get(k).and_then(Value::as_str).unwrap_or("-").to_string();
+        if let Some(e) = r.get("error").and_then(Value::as_str) {
+            s += &format!(
+                "| {} | {} | {} | {e} |\n",
+                gs("crate"),
+                gs("part"),
+                gs("scalar")
+            );
+            continue;
+        }
         if r.get("fits") == Some(&json!(false)) {
             s += &format!(
                 "| {} | {} | {} | does not fit: {} |\n",
@@ -660,13 +677,15 @@ fn table(rows: &[Value]) -> String {
             .and_then(Value::as_f64)
             .map_or("-".to_string(), |m| format!("~{m:.1} ms (estimate)"));
         s += &format!(
-            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
             gs("crate"),
             gs("part"),
             gs("scalar"),
             g("text_bytes"),
             g("data_bytes"),
             g("bss_bytes"),
+            g("flash_bytes"),
+            g("static_ram_bytes"),
             g("stack_bytes"),
             g("instructions"),
             ms,

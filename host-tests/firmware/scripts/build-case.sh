@@ -7,6 +7,9 @@ set -euo pipefail
 . "$(dirname "$0")/parts.sh"
 case_dir=$1; part=$2; bin=$3; shift 3
 cd "$case_dir"
+# Flags from the environment would replace the linker script flags of
+# .cargo/config.toml (cargo takes RUSTFLAGS over target rustflags).
+unset RUSTFLAGS CARGO_ENCODED_RUSTFLAGS
 if [ "$bin" = host ]; then
   export CARGO_TARGET_DIR=$FIRMWARE_TARGET/host
   cargo build --quiet --release --bin host >&2
