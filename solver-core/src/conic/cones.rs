@@ -44,6 +44,27 @@ impl<'a> Cones<'a> {
         }
     }
 
+    /// Calls `f(cone_index, a_block, b_block, out_block)` for every
+    /// second-order cone.
+    #[inline]
+    fn for_each_soc_blocks<F: Float>(
+        &self,
+        a: &[F],
+        b: &[F],
+        out: &mut [F],
+        mut f: impl FnMut(usize, &[F], &[F], &mut [F]),
+    ) {
+        self.for_each_soc(|k, off, q| {
+            if let (Some(ab), Some(bb), Some(ob)) = (
+                a.get(off..off + q),
+                b.get(off..off + q),
+                out.get_mut(off..off + q),
+            ) {
+                f(k, ab, bb, ob);
+            }
+        });
+    }
+
     /// Adds `a e` (the cone's identity element) to `v`.
     pub fn add_identity<F: Float>(&self, v: &mut [F], a: F) {
         for vi in v.iter_mut().take(self.l) {
@@ -174,14 +195,7 @@ impl<'a> Cones<'a> {
         for ((o, wi), vi) in out.iter_mut().zip(w).zip(v).take(self.l) {
             *o = if inverse { *vi / *wi } else { *vi * *wi };
         }
-        self.for_each_soc(|k, off, q| {
-            let (Some(wb), Some(vb), Some(ob)) = (
-                w.get(off..off + q),
-                v.get(off..off + q),
-                out.get_mut(off..off + q),
-            ) else {
-                return;
-            };
+        self.for_each_soc_blocks(w, v, out, |k, wb, vb, ob| {
             let e = eta.get(k).copied().unwrap_or(F::ONE);
             if inverse {
                 mul_winv_soc(wb, e, vb, ob);
@@ -196,26 +210,15 @@ impl<'a> Cones<'a> {
         for ((o, a), b) in out.iter_mut().zip(u).zip(v).take(self.l) {
             *o = *a * *b;
         }
-        self.for_each_soc(|_, off, q| {
-            let (Some(ub), Some(vb), Some(ob)) = (
-                u.get(off..off + q),
-                v.get(off..off + q),
-                out.get_mut(off..off + q),
-            ) else {
-                return;
-            };
+        self.for_each_soc_blocks(u, v, out, |_, ub, vb, ob| {
             let mut d = F::ZERO;
             for (a, b) in ub.iter().zip(vb) {
                 d += *a * *b;
             }
-            let (u0, v0) = (
-                ub.first().copied().unwrap_or(F::ZERO),
-                vb.first().copied().unwrap_or(F::ZERO),
-            );
-            let mut first = true;
-            for ((o, a), b) in ob.iter_mut().zip(ub).zip(vb) {
-                *o = if first { d } else { u0 * *b + v0 * *a };
-                first = false;
+            let u0 = ub.first().copied().unwrap_or(F::ZERO);
+            let v0 = vb.first().copied().unwrap_or(F::ZERO);
+            for (i, ((o, a), b)) in ob.iter_mut().zip(ub).zip(vb).enumerate() {
+                *o = if i == 0 { d } else { u0 * *b + v0 * *a };
             }
         });
     }
@@ -225,26 +228,16 @@ impl<'a> Cones<'a> {
         for ((o, a), b) in out.iter_mut().zip(lambda).zip(v).take(self.l) {
             *o = *b / *a;
         }
-        self.for_each_soc(|_, off, q| {
-            let (Some(lb), Some(vb), Some(ob)) = (
-                lambda.get(off..off + q),
-                v.get(off..off + q),
-                out.get_mut(off..off + q),
-            ) else {
-                return;
-            };
+        self.for_each_soc_blocks(lambda, v, out, |_, lb, vb, ob| {
             let l0 = lb.first().copied().unwrap_or(F::ONE);
             let v0 = vb.first().copied().unwrap_or(F::ZERO);
             let mut l1v1 = F::ZERO;
             for (a, b) in lb.iter().zip(vb).skip(1) {
                 l1v1 += *a * *b;
             }
-            let rho = soc_residual(lb);
-            let x0 = (l0 * v0 - l1v1) / rho;
-            let mut first = true;
-            for ((o, a), b) in ob.iter_mut().zip(lb).zip(vb) {
-                *o = if first { x0 } else { (*b - x0 * *a) / l0 };
-                first = false;
+            let x0 = (l0 * v0 - l1v1) / soc_residual(lb);
+            for (i, ((o, a), b)) in ob.iter_mut().zip(lb).zip(vb).enumerate() {
+                *o = if i == 0 { x0 } else { (*b - x0 * *a) / l0 };
             }
         });
     }
