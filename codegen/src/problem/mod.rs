@@ -10,6 +10,57 @@
 //!
 //! Two front doors share everything: [`parse_file`] / [`parse_str`] for
 //! `.traj` files, and [`expand_macro`] for the `trajopt::problem!` macro.
+//!
+//! # The language
+//!
+//! A description reads like the mathematics (the grammar is in [`parse`];
+//! `generated/problems/quadrotor_racing.traj` is the full 6-DoF race):
+//!
+//! ```
+//! let text = r#"
+//! problem slide;
+//! settings { nodes: 10, discretization: foh }      // every setting has a default
+//! const g = 9.81;
+//! param target: [2] = [10, 5];                      // runtime parameter (also arrays: [[3]; 10])
+//! state p: [2] { bounds: 0 ..= 10, initial: [0, 10], final: free([10, 5]) }
+//! state v { bounds: 0 ..= 10, initial: 0, final: free }
+//! control theta { bounds: 0 ..= 1.75, guess: keyframes { 0: 0.1, N - 1: 1.75 } }
+//! time { final: minimize, bounds: 0 ..= 2, guess: 2 }   // or `final: 3.0`, `final: free`
+//! let speed = v;                                   // named subexpression
+//! dynamics {
+//!     d/dt p = [speed * sin(theta), -speed * cos(theta)];
+//!     d/dt v = g * cos(theta);
+//! }
+//! constraint arrive final: p == target;             // boundary constraint, affine: kept exactly
+//! constraint floor ctcs: p[1] >= 0;                 // continuous in time via an integral state
+//! constraint slow at [2, 4..=6]: norm2([v, theta]) <= 9, convex;
+//! minimize 0.01 * integral(theta^2);
+//! "#;
+//! let spec = codegen::problem::parse_str(text, "slide.traj").map_err(|e| e.to_string())?;
+//! let model = codegen::problem::lower::lower(&spec);
+//! assert_eq!((model.nx, model.nu), (5, 1)); // p, v, the CTCS state, the running cost
+//! # Ok::<(), String>(())
+//! ```
+//!
+//! * Shapes: numbers, vectors `[n]`, matrices `[m, n]` (literals
+//!   `[[1, 2], [3, 4]]`); `*` is the matrix-vector or matrix product, or
+//!   element-wise on equal shapes; numbers broadcast.
+//! * Functions: `sin cos tan asin acos atan atan2 sqrt exp ln abs min max`
+//!   (element-wise), `dot cross norm1 norm2 norm_inf sum sumsq`, `diag eye
+//!   zeros ones transpose`, quaternions (scalar first) `qdcm(q)` (body to
+//!   inertial), `qmul(p, q)`, `omega(w)` (`q' = 1/2 omega(w) q`), `skew(v)`;
+//!   indexing and slicing `x[0]`, `x[1..3]`, `M[i, j]`, `M[i]`; `pi`, `N`.
+//! * Boundary values: a value (fixed), `free`, `free(guess)`, `minimize`,
+//!   `maximize`. Guesses: a value or `keyframes { node: value, ... }`
+//!   (piecewise linear; keyframes may name parameter elements).
+//! * Constraints: `at [nodes and ranges]`, `at all`, `initial`, `final`,
+//!   `ctcs` or `ctcs(group)`; `constraint name[i in array] ...` runs over a
+//!   parameter array (node lists may use `i`), emitted as a loop, never as
+//!   copies. Classes are inferred (affine and norm cones of affine maps are
+//!   convex, norm cones of nonlinear maps convex-over-nonlinear, the rest
+//!   nonconvex); a `convex` tag on anything else is an error.
+//! * Objectives: weighted sums of `time`, `final(state)` and
+//!   `integral(expr)`, after `minimize` or `maximize`.
 
 pub mod ast;
 pub mod cli;
