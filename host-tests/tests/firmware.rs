@@ -37,6 +37,9 @@ struct Part {
     label: &'static str,
     /// The scalars run on this part.
     scalars: &'static [&'static str],
+    /// The whole QEMU board as a part, to measure a crate that outgrows
+    /// this one.
+    board: Option<&'static str>,
 }
 
 const PARTS: [Part; 2] = [
@@ -44,11 +47,13 @@ const PARTS: [Part; 2] = [
         name: "m7",
         label: "Cortex-M7 mps2-an500, 2 MiB flash / 1 MiB RAM",
         scalars: &["f64", "f32"],
+        board: Some("m7-board"),
     },
     Part {
         name: "m4",
         label: "Cortex-M4F mps2-an386, 1 MiB flash / 192 KiB RAM",
         scalars: &["f32"],
+        board: None,
     },
 ];
 
@@ -513,23 +518,33 @@ fn run_case(c: &Crate, case: &str, part: &Part, failures: &mut Vec<String>) -> V
         "part": part.name,
         "part_description": part.label,
     });
-    let elf = match build(case, part.name, "firmware", &[]) {
-        Ok(elf) => elf,
+    // A crate that outgrows the part is reported as not fitting, and still
+    // measured on the whole QEMU board when the part has one.
+    let (elf, run_part, overflow) = match build(case, part.name, "firmware", &[]) {
+        Ok(elf) => (elf, part.name, None),
         Err(err) => {
-            if let Some(msg) = overflow_message(&err) {
-                println!("{what}: DOES NOT FIT the part's memory: {msg}");
-                let mut v = base;
-                v["fits"] = json!(false);
-                v["link_error"] = json!(msg);
-                return v;
+            let Some(msg) = overflow_message(&err) else {
+                failures.push(format!("{what}: build failed:\n{err}"));
+                return with_error(base, "build failed");
+            };
+            println!("{what}: DOES NOT FIT the part's memory: {msg}");
+            match part.board.map(|b| (b, build(case, b, "firmware", &[]))) {
+                Some((board, Ok(elf))) => {
+                    println!("{what}: measured on {board} instead");
+                    (elf, board, Some(msg))
+                }
+                _ => {
+                    let mut v = base;
+                    v["fits"] = json!(false);
+                    v["link_error"] = json!(msg);
+                    return v;
+                }
             }
-            failures.push(format!("{what}: build failed:\n{err}"));
-            return with_error(base, "build failed");
         }
     };
     let (text, data, bss) = llvm_size(&elf);
     let counts = format!("{elf}.insncount");
-    let run = script("run-qemu.sh", &[&elf, part.name, &counts]);
+    let run = script("run-qemu.sh", &[&elf, run_part, &counts]);
     let out = String::from_utf8_lossy(&run.stdout).into_owned();
     let code = run.status.code();
     if code == Some(124) {
@@ -628,7 +643,11 @@ fn run_case(c: &Crate, case: &str, part: &Part, failures: &mut Vec<String>) -> V
         ));
     }
     let mut v = base;
-    v["fits"] = json!(true);
+    v["fits"] = json!(overflow.is_none());
+    if let Some(msg) = overflow {
+        v["link_error"] = json!(msg);
+        v["measured_on"] = json!(run_part);
+    }
     v["text_bytes"] = json!(text);
     v["data_bytes"] = json!(data);
     v["bss_bytes"] = json!(bss);
@@ -662,7 +681,7 @@ fn table(rows: &[Value]) -> String {
             );
             continue;
         }
-        if r.get("fits") == Some(&json!(false)) {
+        if r.get("fits") == Some(&json!(false)) && r.get("measured_on").is_none() {
             s += &format!(
                 "| {} | {} | {} | does not fit: {} |\n",
                 gs("crate"),
@@ -679,7 +698,10 @@ fn table(rows: &[Value]) -> String {
         s += &format!(
             "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
             gs("crate"),
-            gs("part"),
+            match r.get("measured_on").and_then(Value::as_str) {
+                Some(board) => format!("{} (does not fit; on {board})", gs("part")),
+                None => gs("part"),
+            },
             gs("scalar"),
             g("text_bytes"),
             g("data_bytes"),

@@ -3,15 +3,20 @@
 use std::{env, fs, path::PathBuf};
 
 fn main() {
-    let m7 = env::var_os("CARGO_FEATURE_PART_M7").is_some();
-    let m4 = env::var_os("CARGO_FEATURE_PART_M4").is_some();
-    let part = match (m7, m4) {
-        (true, false) => "m7",
-        (false, true) => "m4",
-        _ => {
-            println!("cargo::error=enable exactly one of the features `part-m7`, `part-m4`");
-            return;
-        }
+    let parts: Vec<&str> = [
+        ("CARGO_FEATURE_PART_M7", "m7"),
+        ("CARGO_FEATURE_PART_M4", "m4"),
+        ("CARGO_FEATURE_PART_M7_BOARD", "m7-board"),
+    ]
+    .into_iter()
+    .filter(|(feature, _)| env::var_os(feature).is_some())
+    .map(|(_, part)| part)
+    .collect();
+    let [part] = parts.as_slice() else {
+        println!(
+            "cargo::error=enable exactly one of the features `part-m7`, `part-m4`, `part-m7-board`"
+        );
+        return;
     };
     let dir =
         PathBuf::from(env::var_os("CARGO_MANIFEST_DIR").expect("cargo sets CARGO_MANIFEST_DIR"));
