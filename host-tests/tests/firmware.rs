@@ -793,7 +793,8 @@ fn scvx_firmware_runs_match_the_host_and_are_measured() {
 
 #[test]
 #[ignore = "panic sites remain in solver-core: KktPattern::check (conic/pattern.rs:281 slice range, \
-            :296 and :301 bounds checks), reached from solve -> check_against_pattern"]
+            :296 and :301 bounds checks, from solve -> check_against_pattern) and \
+            Kkt::residual (conic/kkt.rs:181 copy_from_slice length check)"]
 fn conic_solve_links_without_panic_paths() {
     if !tools_present() {
         return;

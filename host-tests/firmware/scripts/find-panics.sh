@@ -13,7 +13,7 @@ command -v arm-none-eabi-addr2line >/dev/null || { echo "SKIPPED: arm-none-eabi-
 elf=$("$(dirname "$0")/build-case.sh" "$case_dir" "$part" nopanic find-panics)
 bin=$(rustc --print sysroot)/lib/rustlib/$(rustc -vV | sed -n 's/^host: //p')/bin
 # Functions whose only job is to panic.
-pattern='core::panicking|panic_bounds_check|slice_index_fail|slice_(start|end)_index|unwrap_failed|expect_failed|assert_failed|rust_begin_unwind|panic_const|panic_fmt|panic_nounwind|str_index_overflow|slice_error_fail|copy_from_slice::len_mismatch'
+pattern='core::panicking|panic_bounds_check|slice_index_fail|slice_(start|end)_index|unwrap_failed|expect_failed|assert_failed|rust_begin_unwind|panic_const|panic_fmt|panic_nounwind|str_index_overflow|slice_error_fail|len_mismatch_fail|copy_from_slice::len_mismatch'
 "$bin/llvm-objdump" -d --no-show-raw-insn -C "$elf" | awk -v pat="$pattern" '
   /^[0-9a-f]+ <.*>:$/ { fn = $0; sub(/^[0-9a-f]+ </, "", fn); sub(/>:$/, "", fn); next }
   /\tb[a-z.]*\t/ {
