@@ -234,3 +234,50 @@ fn malformed_input_never_panics() {
         "only {rejected} of 400 mutations were rejected"
     );
 }
+
+#[test]
+fn time_is_available_as_a_state() {
+    let text = "problem track;
+settings { nodes: 5 }
+state r { initial: 0 }
+control u;
+time { final: 40 }
+let target = 20 * sin(2 * pi * t / 40);
+dynamics { d/dt r = u; }
+constraint near ctcs: abs(r - target) <= 16;";
+    let s = parse_str(text, "track.traj").unwrap_or_else(|e| panic!("{e}"));
+    let names: Vec<&str> = s.states.iter().map(|v| v.name.as_str()).collect();
+    assert_eq!(names, vec!["r", "t"]);
+    assert_eq!(
+        s.states[1].initial,
+        codegen::problem::spec::Boundary::Fixed(vec![0.0])
+    );
+    let g: Vec<f64> = s.states[1].guess.iter().map(|r| r[0]).collect();
+    assert_eq!(g, vec![0.0, 10.0, 20.0, 30.0, 40.0]);
+    let m = lower::lower(&s);
+    // f = s * [u, 1, max(0, |r - target(t)| - 16)^2] at r = 0, t = 10 (target 20), u = 2, s = 40.
+    let env = Env {
+        x: &[0.0, 10.0, 0.0],
+        u: &[2.0],
+        s: 40.0,
+        params: &[],
+        elem_sizes: &[],
+        index: 0,
+    };
+    assert_close(&m.eval_f(&env), &[80.0, 40.0, 40.0 * 16.0]);
+}
+
+#[test]
+fn boundary_values_can_mix_fixed_and_free_components() {
+    let text = "problem mix;
+settings { nodes: 3 }
+state p: [3] { initial: [1, free, 3], final: [free, 0, free] }
+control u: [3];
+time { final: 1 }
+dynamics { d/dt p = u; }";
+    let m = lower::lower(&parse_str(text, "mix.traj").unwrap_or_else(|e| panic!("{e}")));
+    assert_eq!(m.initial, vec![Some(1.0), None, Some(3.0)]);
+    assert_eq!(m.final_, vec![None, Some(0.0), None]);
+    // The guess joins the given components and takes 0 for the free ones.
+    assert_eq!(m.state_guess[1], vec![0.5, 0.0, 1.5]);
+}

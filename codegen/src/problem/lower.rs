@@ -145,6 +145,7 @@ pub fn lower(spec: &Spec) -> Model {
     let control_upper = flat(&spec.controls, &|v| v.upper.clone());
     let bc = |b: &Boundary, n: usize| match b {
         Boundary::Fixed(x) => x.iter().map(|&v| Some(v)).collect(),
+        Boundary::Mixed(x) => x.clone(),
         _ => vec![None; n],
     };
     let mut initial = flat(&spec.states, &|v| bc(&v.initial, v.shape.len()));

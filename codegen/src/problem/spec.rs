@@ -158,6 +158,8 @@ pub enum Boundary {
     Fixed(Vec<f64>),
     /// Free.
     Free,
+    /// Some components fixed (`Some`), the others free.
+    Mixed(Vec<Option<f64>>),
     /// Free, and minimized (scalar states).
     Minimize,
     /// Free, and maximized (scalar states).
@@ -357,6 +359,7 @@ struct Checker {
     states: Vec<VarSpec>,
     controls: Vec<VarSpec>,
     settings: Settings,
+    time_state: Option<usize>,
 }
 
 type R<T> = Result<T, ()>;
@@ -562,6 +565,25 @@ impl Checker {
                     );
                 }
                 Ok(self.param_elem(i, Elem::Whole))
+            }
+            None if s == "t" && ctx.symbols => {
+                // Time itself: a hidden state with t(0) = 0 and dt/dt = 1.
+                let offset = self.states.iter().map(|v| v.shape.len()).sum();
+                let idx = self.states.len();
+                self.states.push(VarSpec {
+                    name: "t".into(),
+                    kind: VarKind::State,
+                    shape: Shape::Scalar,
+                    offset,
+                    lower: vec![None],
+                    upper: vec![None],
+                    initial: Boundary::Fixed(vec![0.0]),
+                    final_: Boundary::Free,
+                    guess: Vec::new(),
+                });
+                self.names.insert(s, Binding::Var(VarKind::State, idx));
+                self.time_state = Some(idx);
+                self.lookup(name, ctx)
             }
             None => {
                 let hint = if FUNCTIONS.contains(&s.as_str()) {
@@ -1233,6 +1255,7 @@ pub fn check(problem: &ast::Problem) -> Result<Spec, Vec<Diagnostic>> {
         states: Vec::new(),
         controls: Vec::new(),
         settings: Settings::default(),
+        time_state: None,
     };
     // Settings first: N is visible to everything else.
     let mut seen_settings = false;
@@ -1436,6 +1459,18 @@ pub fn check(problem: &ast::Problem) -> Result<Spec, Vec<Diagnostic>> {
             _ => {}
         }
     }
+    if let Some(ti) = c.time_state {
+        let off = c.states[ti].offset;
+        let one = c.konst(1.0);
+        dynamics.resize(off + 1, None);
+        dynamics[off] = Some(one);
+        let tf = match time.final_time {
+            FinalTime::Fixed(t) => t,
+            FinalTime::Free { guess, .. } => guess,
+        };
+        let n = c.settings.nodes;
+        c.states[ti].guess = interpolate(&[(0, vec![0.0]), (n - 1, vec![tf])], n);
+    }
     if c.states.is_empty() && c.errors.is_empty() {
         c.err(problem.name.span(), "a problem needs at least one `state`");
     }
@@ -1618,6 +1653,31 @@ fn boundary(
     shape: Shape,
     guess: &mut Option<Vec<f64>>,
 ) -> Boundary {
+    // `[10, free, 0]`: fixed and free components mixed.
+    if let FieldValue::Expr(Expr {
+        kind: ExprKind::Array(items),
+        span,
+    }) = v
+        && items
+            .iter()
+            .any(|e| matches!(&e.kind, ExprKind::Name(n) if n == "free"))
+    {
+        if items.len() != shape.len() || shape == Shape::Scalar {
+            c.err(*span, format!("expected {} components", shape.len()));
+            return Boundary::Free;
+        }
+        let mut comps = Vec::new();
+        for e in items {
+            if matches!(&e.kind, ExprKind::Name(n) if n == "free") {
+                comps.push(None);
+            } else {
+                comps.push(c.const_number(e, CONST_CTX).ok());
+            }
+        }
+        let g: Vec<f64> = comps.iter().map(|x| x.unwrap_or(0.0)).collect();
+        guess.get_or_insert(g);
+        return Boundary::Mixed(comps);
+    }
     match v {
         FieldValue::Expr(Expr {
             kind: ExprKind::Name(n),
