@@ -97,6 +97,13 @@ pub struct Usage {
     pub ticks: u64,
 }
 
+/// Calls `f` in a frame of its own, below the stack pointer that
+/// [`painted`] reads: code of `f` inlined here uses stack that is counted.
+#[inline(never)]
+fn run<R>(f: impl FnOnce() -> R) -> R {
+    f()
+}
+
 /// Runs `f` on a freshly painted stack, between the region markers when
 /// `marked`.
 #[inline(always)]
@@ -110,7 +117,7 @@ fn painted<R>(marked: bool, f: impl FnOnce() -> R) -> (R, Usage) {
     if marked {
         bench_start();
     }
-    let r = core::hint::black_box(f());
+    let r = core::hint::black_box(run(f));
     if marked {
         bench_stop();
     }
