@@ -142,18 +142,18 @@ pub fn measure<R>(f: impl FnOnce() -> R) -> (R, Usage) {
 /// Bytes of the buffer [`probe_stack`] puts on the stack.
 pub const PROBE_BYTES: usize = 1024;
 
-#[inline(never)]
-fn probe_body() -> u32 {
-    let mut buf = [0u32; PROBE_BYTES / 4];
-    core::hint::black_box(&mut buf);
-    buf.iter().fold(0, |a, &b| a ^ b)
-}
-
-/// Measures a function that holds a [`PROBE_BYTES`] buffer on its stack
+/// Measures a closure that holds a [`PROBE_BYTES`] buffer on its stack
 /// (outside the marked region): a check of the stack measurement itself,
-/// which must report at least [`PROBE_BYTES`] plus a small frame.
+/// which must report at least [`PROBE_BYTES`] plus a small frame. The
+/// closure is inlined like a solve is, so the check also covers code
+/// inlined into the measured call.
 pub fn probe_stack() -> Usage {
-    painted(false, probe_body).1
+    painted(false, || {
+        let mut buf = [0u32; PROBE_BYTES / 4];
+        core::hint::black_box(&mut buf);
+        buf.iter().fold(0, |a, &b| a ^ b)
+    })
+    .1
 }
 
 /// SysTick reload value: the full 24-bit range.
