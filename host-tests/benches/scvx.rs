@@ -58,7 +58,7 @@ macro_rules! measure {
         let mut solver = Box::new($krate::solver::Solver::new());
         let tune: fn(&mut $krate::solver::Solver) = $tune;
         tune(&mut solver);
-        let mut run = |solver: &mut $krate::solver::Solver| {
+        let run = |solver: &mut $krate::solver::Solver| {
             solver.reset_guess();
             let mut ph = Phases::default();
             let t0 = Instant::now();

@@ -20,6 +20,10 @@ pub struct Propagation {
     pub worst_time: f64,
     /// Propagated final state of the last interval.
     pub final_state: Vec<f64>,
+    /// Largest increment of any of the given integral (CTCS) states over one
+    /// interval of the fine propagation: the integral of the squared
+    /// excess of its path constraints between the nodes.
+    pub max_ctcs_increment: f64,
 }
 
 /// The trajectory to check, node-major.
@@ -48,6 +52,18 @@ pub fn propagate(
     dynamics: impl Fn(&[f64], &[f64], f64, &mut [f64]),
     path: impl Fn(&[f64], &[f64]) -> f64,
 ) -> Propagation {
+    propagate_with_ctcs(traj, steps, &[], dynamics, path)
+}
+
+/// As [`propagate`], also measuring the increments of the integral
+/// (CTCS) states at the indices `ctcs`.
+pub fn propagate_with_ctcs(
+    traj: &Trajectory<'_>,
+    steps: usize,
+    ctcs: &[usize],
+    dynamics: impl Fn(&[f64], &[f64], f64, &mut [f64]),
+    path: impl Fn(&[f64], &[f64]) -> f64,
+) -> Propagation {
     let (nx, nu) = (traj.nx, traj.nu);
     let intervals = traj.s.len();
     let dtau = 1.0 / intervals as f64;
@@ -56,6 +72,7 @@ pub fn propagate(
     let mut worst = f64::NEG_INFINITY;
     let mut worst_time = 0.0;
     let mut final_state = vec![0.0; nx];
+    let mut max_ctcs_increment: f64 = 0.0;
     let mut time = 0.0;
     let mut u = vec![0.0; nu];
     let control = |k: usize, sigma: f64, u: &mut [f64]| {
@@ -111,6 +128,9 @@ pub fn propagate(
         for i in 0..nx {
             max_defect = max_defect.max((x[i] - next[i]).abs());
         }
+        for &i in ctcs {
+            max_ctcs_increment = max_ctcs_increment.max(x[i] - traj.x[k * nx + i]);
+        }
         control(k, 1.0, &mut u);
         let g = path(&x, &u);
         if g > worst {
@@ -124,6 +144,7 @@ pub fn propagate(
         max_path_violation: worst,
         worst_time,
         final_state,
+        max_ctcs_increment,
     }
 }
 

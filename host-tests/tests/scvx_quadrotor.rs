@@ -2,7 +2,7 @@
 //! published time, the propagated trajectory, warm start, runtime
 //! parameters and invalid input.
 
-use host_tests::scvx_check::{Propagation, Trajectory, box_violation, propagate};
+use host_tests::scvx_check::{Propagation, Trajectory, box_violation, propagate_with_ctcs};
 use quadrotor_racing::model::{self, NODES, NU, NX};
 use quadrotor_racing::solver::{self, Eval, Solver};
 use solver_core::scvx::{self, Buffers, Hold, IterationRecord, NoObserver, Observer, Status};
@@ -51,9 +51,10 @@ fn check(s: &Solver) -> Propagation {
         foh: s.settings.hold == Hold::Foh,
     };
     // the CTCS path constraints of this problem: the boxes of the user states
-    propagate(
+    propagate_with_ctcs(
         &traj,
         2000,
+        &model::CTCS_STATES,
         |x, u, sd, f| {
             let (x, u, f): (&[f64; NX], &[f64; NU], &mut [f64; NX]) = (
                 x.try_into().unwrap(),
@@ -100,6 +101,7 @@ fn race_converges_to_the_published_time_and_holds_between_nodes() {
             prop.max_path_violation,
             prop.worst_time
         );
+        assert!(prop.max_ctcs_increment < 1e-3, "{prop:?}");
         // closed loop: back at the start
         for i in 0..3 {
             assert!((prop.final_state[i] - model::FINAL_STATE[i].unwrap()).abs() < 1e-3);

@@ -394,7 +394,7 @@ pub fn solver_source(model: &Model) -> Result<String, String> {
     let st = ScvxStructure::from_model(model)?;
     let tokens = solver_tokens(model, &st);
     let file = syn::parse2::<syn::File>(tokens).map_err(|e| e.to_string())?;
-    Ok(prettyplease::unparse(&file))
+    Ok(crate::format::unparse(&file))
 }
 
 fn solver_tokens(model: &Model, st: &ScvxStructure) -> TokenStream {
@@ -680,6 +680,10 @@ fn solver_tokens(model: &Model, st: &ScvxStructure) -> TokenStream {
             }
         }
 
+        /// Default tolerance on the largest scaled nonlinear defect of a
+        /// converged trajectory.
+        pub const TOL_DEFECT: Real = 1e-4;
+
         /// The settings of the model description as SCvx settings.
         pub fn default_settings() -> scvx::Settings<Real> {
             let s = model::SETTINGS;
@@ -697,6 +701,7 @@ fn solver_tokens(model: &Model, st: &ScvxStructure) -> TokenStream {
                 tol_trust_region: s.tol_trust_region,
                 tol_virtual_control: s.tol_virtual_control,
                 tol_virtual_buffer: s.tol_virtual_buffer,
+                tol_defect: TOL_DEFECT,
                 ctcs_tolerance: s.ctcs_tolerance,
                 trust_region_factor: s.trust_region_factor,
                 max_weight_scaling: s.max_weight_scaling,

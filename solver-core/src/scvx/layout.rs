@@ -428,8 +428,11 @@ struct Inst {
 /// Walks every entry of the subproblem's `A`, `b`, `G`, `h` in the fixed
 /// order; every entry is emitted whatever its value, so the walk is
 /// structural. `h`/`b` are emitted once per row, after the row's matrix
-/// entries.
+/// entries. An invalid layout ([`Layout::valid`]) emits nothing.
 pub fn assemble<F: Float, V: Values<F>, S: Sink<F>>(lay: &Layout<'_, F>, v: &V, out: &mut S) {
+    if !lay.valid() {
+        return;
+    }
     let (nx, nu, nn) = (lay.nx, lay.nu, lay.nodes);
     let mut r = Rows { p: 0, m: 0 };
     let (ss, cs) = v.sscale();

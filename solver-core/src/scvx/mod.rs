@@ -18,7 +18,9 @@
 //! in variables scaled from the bounds (`S = max(1, (hi - lo) / 2)`,
 //! `c = (hi + lo) / 2`). The solution becomes the next reference. The loop
 //! stops when the trust-region step, the virtual control and the virtual
-//! buffers are all below their tolerances, or at the iteration limit.
+//! buffers are all below their tolerances and a final discretization
+//! confirms that the solution's nonlinear defects are too, or at the
+//! iteration limit.
 //! The trust-region weight adapts to the ratio of the actual to the
 //! predicted decrease of the penalized merit function.
 
@@ -77,6 +79,10 @@ pub struct Settings<F> {
     pub tol_virtual_control: F,
     /// Convergence tolerance on the virtual buffers (1-norm).
     pub tol_virtual_buffer: F,
+    /// Convergence tolerance on the largest nonlinear defect of the returned
+    /// trajectory, each state scaled by its bounds (checked by one more
+    /// discretization after the subproblem met the other tolerances).
+    pub tol_defect: F,
     /// Allowed increment of each CTCS state per interval.
     pub ctcs_tolerance: F,
     /// Growth and shrink factor of the adaptive trust-region weight.
@@ -93,8 +99,9 @@ pub struct Settings<F> {
 /// How an SCvx solve ended. Each variant says what the trajectory holds.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Status {
-    /// Step, virtual control and buffers below their tolerances; the
-    /// trajectory is the last subproblem solution.
+    /// Step, virtual control and buffers below their tolerances, and the
+    /// nonlinear defects and constraint violations of the last subproblem
+    /// solution (the returned trajectory) below theirs.
     Converged,
     /// The iteration limit was reached; the trajectory is the best iterate
     /// (lowest penalized merit) seen.

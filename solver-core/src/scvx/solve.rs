@@ -363,6 +363,7 @@ fn settings_ok<F: Float>(s: &Settings<F>) -> bool {
         s.tol_trust_region,
         s.tol_virtual_control,
         s.tol_virtual_buffer,
+        s.tol_defect,
         s.ctcs_tolerance,
     ];
     pos.iter().all(|v| v.is_finite() && *v > F::ZERO)
@@ -467,20 +468,24 @@ fn linearize<F: Float, M: Model<F>>(
     true
 }
 
-/// Scaled 1-norm of the nonlinear defects and the buffer-type violation
-/// of the nonconvex constraints, from the current linearization.
+/// Scaled 1-norm and largest entry of the nonlinear defects and the
+/// buffer-type violation of the nonconvex constraints, from the current
+/// linearization.
 fn infeasibility<F: Float>(
     lay: &Layout<'_, F>,
     st: &Structure<'_>,
     x: &[F],
     p: &Parts<'_, F>,
-) -> (F, F) {
+) -> (F, F, F) {
     let (nx, w, rl) = (lay.nx, st.width(), st.result_len());
     let mut defect = F::ZERO;
+    let mut defect_max = F::ZERO;
     for k in 0..lay.intervals() {
         for i in 0..nx {
             let d = at(p.disc, k * rl + i * w) - at(x, (k + 1) * nx + i);
-            defect += d.abs() / p.sx.get(i).copied().unwrap_or(F::ONE);
+            let ds = d.abs() / p.sx.get(i).copied().unwrap_or(F::ONE);
+            defect += ds;
+            defect_max = defect_max.max(ds);
         }
     }
     let mut viol = F::ZERO;
@@ -494,7 +499,7 @@ fn infeasibility<F: Float>(
             oc += c.rows;
         }
     }
-    (defect, viol)
+    (defect, viol, defect_max)
 }
 
 /// Violation measure of one constraint instance: sum of the positive parts.
@@ -710,14 +715,26 @@ pub fn solve<F: Float, M: Model<F>, O: Observer<F>>(
     let mut iterations = 0;
     let conic_settings = settings.conic;
 
-    for it in 1..=settings.max_iterations {
-        iterations = it;
+    // a subproblem met the step, virtual-control and buffer tolerances; the
+    // next linearization confirms the nonlinear defects of its solution
+    let mut pending = false;
+    for it in 1..=settings.max_iterations.saturating_add(1) {
         observer.on_phase(Phase::Discretize);
         if !linearize(lay, model, settings, &st, x, u, s, &mut p) {
             status = Status::EvaluationFailure;
             break;
         }
-        let (defect, viol) = infeasibility(lay, &st, x, &p);
+        let (defect, viol, defect_max) = infeasibility(lay, &st, x, &p);
+        if pending && defect_max <= settings.tol_defect && viol <= settings.tol_virtual_buffer {
+            observer.on_phase(Phase::Done);
+            status = Status::Converged;
+            break;
+        }
+        if it > settings.max_iterations {
+            observer.on_phase(Phase::Done);
+            break;
+        }
+        iterations = it;
         let obj_ref = scaled_objective(lay, x, s, tscale, p.sx);
         let merit = settings.cost_weight * obj_ref
             + settings.virtual_control_weight * defect
@@ -932,13 +949,9 @@ pub fn solve<F: Float, M: Model<F>, O: Observer<F>>(
             conic_iterations: info.iterations,
         });
         observer.on_phase(Phase::Done);
-        if step <= settings.tol_trust_region
+        pending = step <= settings.tol_trust_region
             && vc <= settings.tol_virtual_control
-            && vb <= settings.tol_virtual_buffer
-        {
-            status = Status::Converged;
-            break;
-        }
+            && vb <= settings.tol_virtual_buffer;
     }
     if status != Status::Converged {
         x.copy_from_slice(p.xbest);
