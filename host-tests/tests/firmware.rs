@@ -725,8 +725,8 @@ fn table(rows: &[Value]) -> String {
 
 /// Merges `rows` into `target/firmware-report.json` (replacing earlier rows
 /// of the same crate and part) and rewrites the table
-/// `target/firmware-report.txt`; returns the table.
-fn write_report(rows: Vec<Value>) -> String {
+/// `target/firmware-report.txt` from all rows.
+fn write_report(rows: Vec<Value>) {
     let target = repo().join("target");
     fs::create_dir_all(&target).expect("target/ is writable");
     let path = target.join("firmware-report.json");
@@ -752,7 +752,6 @@ fn write_report(rows: Vec<Value>) -> String {
     )
     .expect("report is written");
     fs::write(target.join("firmware-report.txt"), &t).expect("table is written");
-    t
 }
 
 /// Runs every crate of `kind` on its parts; panics with all failures.
@@ -775,7 +774,14 @@ fn run_kind(kind: Kind) {
             rows.push(run_case(c, &case, part, &mut failures));
         }
     }
-    println!("{}", write_report(rows));
+    // Straight to stderr (not through the test's captured output), so the
+    // table shows in the log of a passing run too.
+    let table = table(&rows);
+    write_report(rows);
+    let _ = std::io::Write::write_all(
+        &mut std::io::stderr(),
+        format!("\nfirmware report (all runs: target/firmware-report.json):\n{table}\n").as_bytes(),
+    );
     assert!(failures.is_empty(), "{}", failures.join("\n\n"));
 }
 
