@@ -468,14 +468,16 @@ fn linearize<F: Float, M: Model<F>>(
     true
 }
 
-/// Scaled 1-norm and largest entry of the nonlinear defects and the
-/// buffer-type violation of the nonconvex constraints, from the current
-/// linearization.
+/// Scaled 1-norm and largest entry of the nonlinear defects (the latter
+/// also covering CTCS increments beyond twice their allowance `eps`) and
+/// the buffer-type violation of the nonconvex constraints, from the
+/// current linearization.
 fn infeasibility<F: Float>(
     lay: &Layout<'_, F>,
     st: &Structure<'_>,
     x: &[F],
     p: &Parts<'_, F>,
+    eps: F,
 ) -> (F, F, F) {
     let (nx, w, rl) = (lay.nx, st.width(), st.result_len());
     let mut defect = F::ZERO;
@@ -486,6 +488,14 @@ fn infeasibility<F: Float>(
             let ds = d.abs() / p.sx.get(i).copied().unwrap_or(F::ONE);
             defect += ds;
             defect_max = defect_max.max(ds);
+        }
+    }
+    // the nonlinear increments of the CTCS states may exceed their
+    // allowance only by the allowance itself
+    for &i in lay.ctcs {
+        for k in 0..lay.intervals() {
+            let inc = at(p.disc, k * rl + i * w) - at(x, k * nx + i);
+            defect_max = defect_max.max((inc - eps - eps) / p.sx.get(i).copied().unwrap_or(F::ONE));
         }
     }
     let mut viol = F::ZERO;
@@ -724,7 +734,7 @@ pub fn solve<F: Float, M: Model<F>, O: Observer<F>>(
             status = Status::EvaluationFailure;
             break;
         }
-        let (defect, viol, defect_max) = infeasibility(lay, &st, x, &p);
+        let (defect, viol, defect_max) = infeasibility(lay, &st, x, &p, settings.ctcs_tolerance);
         if pending && defect_max <= settings.tol_defect && viol <= settings.tol_virtual_buffer {
             observer.on_phase(Phase::Done);
             status = Status::Converged;
