@@ -797,17 +797,15 @@ fn scvx_firmware_runs_match_the_host_and_are_measured() {
     run_kind(Kind::Scvx);
 }
 
-#[test]
-#[ignore = "panic sites remain in solver-core: KktPattern::check (conic/pattern.rs:281 slice range, \
-            :296 and :301 bounds checks, from solve -> check_against_pattern) and \
-            Kkt::residual (conic/kkt.rs:181 copy_from_slice length check)"]
-fn conic_solve_links_without_panic_paths() {
+/// Builds the `nopanic` bin of every crate of `kind` with the `panic-never`
+/// handler; on a link failure, names the panic sites (find-panics.sh).
+fn panic_never(kind: Kind) {
     if !tools_present() {
         return;
     }
     let _guard = build_lock();
     let mut failures = Vec::new();
-    for c in crates().iter().filter(|c| c.kind == Kind::Conic) {
+    for c in crates().iter().filter(|c| c.kind == kind) {
         let case = case_dir(c);
         let part = if c.scalar == "f64" { "m7" } else { "m4" };
         if let Err(err) = build(&case, part, "nopanic", &["panic-never"]) {
@@ -825,6 +823,21 @@ fn conic_solve_links_without_panic_paths() {
         }
     }
     assert!(failures.is_empty(), "{}", failures.join("\n\n"));
+}
+
+#[test]
+#[ignore = "panic sites remain in solver-core: KktPattern::check (conic/pattern.rs:281 slice range, \
+            :296 and :301 bounds checks, from solve -> check_against_pattern) and \
+            Kkt::residual (conic/kkt.rs:181 copy_from_slice length check)"]
+fn conic_solve_links_without_panic_paths() {
+    panic_never(Kind::Conic);
+}
+
+#[test]
+#[ignore = "model crates do not build for 32-bit targets yet; once they do, solver-core's scvx/solve.rs \
+            and discretize.rs keep about 50 panic sites (indexing) besides the conic ones"]
+fn scvx_solve_links_without_panic_paths() {
+    panic_never(Kind::Scvx);
 }
 
 #[test]

@@ -28,8 +28,16 @@ if [ ! -s "$elf.panic-sites" ]; then
   exit 0
 fi
 echo "panic sites in $elf:"
+: > "$elf.panic-lines"
 while IFS=$'\t' read -r addr target fn; do
   echo "== 0x$addr calls $target (in $fn)"
-  arm-none-eabi-addr2line -i -f -C -e "$elf" "0x$addr" | paste - - | sed 's/^/   /'
+  chain=$(arm-none-eabi-addr2line -i -f -C -e "$elf" "0x$addr" | paste - -)
+  echo "$chain" | sed 's/^/   /'
+  # The innermost frame outside the standard library is the site to fix.
+  echo "$chain" | awk -F'\t' '$1 !~ /^(<)?(core|alloc|compiler_builtins)::/ { print $2 "  " $1; exit }' \
+    >> "$elf.panic-lines"
 done < "$elf.panic-sites"
+echo
+echo "summary (count, innermost frame outside the standard library):"
+sort "$elf.panic-lines" | uniq -c | sort -rn
 exit 1
