@@ -1,6 +1,7 @@
-//! SCvx benchmark: full cold-start solves of the generated quadrotor race
-//! and brachistochrone (from the guess of the problem description, the
-//! problem's own weights and tolerances), with the split of each solve
+//! SCvx benchmark: full cold-start solves of the generated quadrotor race,
+//! brachistochrone, rocket descent and obstacle avoidance (from the guess of
+//! the problem description, the problem's own weights and tolerances except
+//! where the test suites document a change), with the split of each solve
 //! between discretization (integration and constraint linearization) and
 //! the subproblem (assembly and conic solve), measured through the
 //! iteration observer's phase boundaries.
@@ -101,6 +102,13 @@ fn main() {
             let (brach, _) = measure!("brachistochrone", brachistochrone, |s| {
                 s.settings.trust_region_weight = 1e-3;
             });
+            let (rocket, _) = measure!("rocket_descent", rocket_descent, |s| {
+                s.settings.tol_defect = 1.0;
+            });
+            let (avoid, _) = measure!("obstacle_avoidance", obstacle_avoidance, |s| {
+                s.settings.ctcs_tolerance = 1e-8;
+                s.settings.substeps = 40;
+            });
             c.bench_function("scvx/quadrotor_racing cold start", |b| {
                 b.iter(|| {
                     qs.reset_guess();
@@ -109,6 +117,8 @@ fn main() {
             });
             reports.push(race);
             reports.push(brach);
+            reports.push(rocket);
+            reports.push(avoid);
             c.final_summary();
             println!();
             println!(

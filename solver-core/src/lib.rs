@@ -4,6 +4,11 @@
 //! * [`conic`]: a primal-dual interior-point method for quadratic-objective
 //!   second-order cone programs whose KKT sparsity pattern is fixed ahead of
 //!   time (computed by the generator, handed over as slices).
+//! * [`discretize`]: exact multiple-shooting discretization (RK4 over the
+//!   state, transition and control matrices together, FOH or ZOH).
+//! * [`scvx`]: the penalized-trust-region successive convexification loop
+//!   over a static subproblem layout, solving each subproblem with
+//!   [`conic`].
 //! * [`float`]: the scalar abstraction (`f64` or `f32`, elementary functions
 //!   from `libm`).
 //!
