@@ -5,14 +5,17 @@
 //! `HostSolver::solve` and by Clarabel's `solve()`; only the solve call is
 //! timed (Clarabel's solver is rebuilt before each timed solve, outside the
 //! timed region; ours reuses its analysis and workspace, as a generated
-//! crate does). At the end a markdown table gives iterations, the median of
-//! the recorded solve times and the ratio ours / Clarabel.
+//! crate does). Criterion reports each solver on its own; the closing
+//! markdown table comes from a second, interleaved pass (our solve and
+//! Clarabel's alternate, at least 15 pairs and about 1 s per instance), so
+//! that load on a shared machine hits both sides alike: iterations, the
+//! median solve time of each and the ratio ours / Clarabel.
 //!
 //! Run with `cargo bench -p host-tests --bench conic`.
 
 use std::time::{Duration, Instant};
 
-use codegen::socp::HostSolver;
+use codegen::socp::{HostSolver, SocpProblem};
 use criterion::{Criterion, SamplingMode};
 use host_tests::{clarabel_ref, families};
 use solver_core::conic::Settings;
@@ -50,6 +53,25 @@ fn format_time(d: Duration) -> String {
     }
 }
 
+/// One timed solve of ours.
+fn time_ours(solver: &mut HostSolver) -> Duration {
+    let start = Instant::now();
+    let info = solver.solve();
+    let elapsed = start.elapsed();
+    std::hint::black_box(info);
+    elapsed
+}
+
+/// One timed Clarabel solve, its setup done (untimed) first.
+fn time_clarabel(problem: &SocpProblem, settings: &Settings<f64>) -> Duration {
+    let mut solver = clarabel_ref::setup(problem, settings).expect("Clarabel accepts the instance");
+    let start = Instant::now();
+    clarabel::solver::IPSolver::solve(&mut solver);
+    let elapsed = start.elapsed();
+    std::hint::black_box(&solver.solution.obj_val);
+    elapsed
+}
+
 fn main() {
     let mut criterion = Criterion::default()
         .sample_size(10)
@@ -80,49 +102,33 @@ fn main() {
 
         let mut group = criterion.benchmark_group(name.as_str());
         group.sampling_mode(SamplingMode::Flat);
-        let samples = &mut row.ours;
         group.bench_function("ours", |b| {
-            b.iter_custom(|iters| {
-                let mut total = Duration::ZERO;
-                for _ in 0..iters {
-                    let start = Instant::now();
-                    let info = ours.solve();
-                    let elapsed = start.elapsed();
-                    std::hint::black_box(info);
-                    samples.push(elapsed);
-                    total += elapsed;
-                }
-                total
-            })
+            b.iter_custom(|iters| (0..iters).map(|_| time_ours(&mut ours)).sum())
         });
-        let samples = &mut row.theirs;
         group.bench_function("clarabel", |b| {
-            b.iter_custom(|iters| {
-                let mut total = Duration::ZERO;
-                for _ in 0..iters {
-                    let mut solver = clarabel_ref::setup(&problem, &settings)
-                        .expect("Clarabel accepts the instance");
-                    let start = Instant::now();
-                    clarabel::solver::IPSolver::solve(&mut solver);
-                    let elapsed = start.elapsed();
-                    std::hint::black_box(&solver.solution.obj_val);
-                    samples.push(elapsed);
-                    total += elapsed;
-                }
-                total
-            })
+            b.iter_custom(|iters| (0..iters).map(|_| time_clarabel(&problem, &settings)).sum())
         });
         group.finish();
+
+        let start = Instant::now();
+        while row.ours.len() < 15 || start.elapsed() < Duration::from_secs(1) {
+            row.ours.push(time_ours(&mut ours));
+            row.theirs.push(time_clarabel(&problem, &settings));
+            if row.ours.len() >= 1000 {
+                break;
+            }
+        }
         table.push(row);
     }
     criterion.final_summary();
 
     println!();
     println!(
-        "| instance | n | m+p | ours it | Clarabel it | ours median | Clarabel median | ratio | status (ours / Clarabel) |"
+        "| instance | n | m+p | ours it | Clarabel it | ours median | Clarabel median | ratio | pairs | status (ours / Clarabel) |"
     );
-    println!("|---|---:|---:|---:|---:|---:|---:|---:|---|");
+    println!("|---|---:|---:|---:|---:|---:|---:|---:|---:|---|");
     for mut row in table {
+        let pairs = row.ours.len();
         let ours = median(&mut row.ours);
         let theirs = median(&mut row.theirs);
         let ratio = if theirs.is_zero() {
@@ -131,7 +137,7 @@ fn main() {
             ours.as_secs_f64() / theirs.as_secs_f64()
         };
         println!(
-            "| {} | {} | {} | {} | {} | {} | {} | {:.2} | {} |",
+            "| {} | {} | {} | {} | {} | {} | {} | {:.2} | {} | {} |",
             row.name,
             row.n,
             row.rows,
@@ -140,6 +146,7 @@ fn main() {
             format_time(ours),
             format_time(theirs),
             ratio,
+            pairs,
             row.status
         );
     }
