@@ -12,7 +12,7 @@
 use crate::problem::emit::{dynamics_parts, jacobian};
 use crate::problem::lower::Model;
 use crate::problem::spec::{Class as SClass, FinalTime, Form as SForm, Norm, Place};
-use crate::socp::{Csc, KktAnalysis, SocpProblem, analyze};
+use crate::socp::{Csc, KktAnalysis, SocpProblem, analyze, index_array};
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 use solver_core::scvx::{
@@ -359,17 +359,14 @@ impl ScvxStructure {
     }
 }
 
-fn ulits(v: &[usize]) -> Vec<Literal> {
-    v.iter().map(|&x| Literal::usize_unsuffixed(x)).collect()
-}
-
 fn table(name: &str, v: &[usize], doc: &str) -> TokenStream {
     let id = format_ident!("{}", name);
     let n = Literal::usize_unsuffixed(v.len());
-    let vals = ulits(v);
+    // `NO_PARENT` by name: it is the target's `usize::MAX`
+    let vals = index_array(v);
     quote! {
         #[doc = #doc]
-        pub static #id: [usize; #n] = [#(#vals),*];
+        pub static #id: [usize; #n] = #vals;
     }
 }
 
@@ -551,7 +548,7 @@ fn solver_tokens(model: &Model, st: &ScvxStructure) -> TokenStream {
         #![doc = #doc]
         #![allow(clippy::unreadable_literal, clippy::large_stack_arrays)]
         use crate::model::{self, Real, NX, NU, NODES};
-        use ::solver_core::conic::{ConicDims, KktPattern};
+        use ::solver_core::conic::{ConicDims, KktPattern, NO_PARENT};
         use ::solver_core::discretize::Dynamics;
         use ::solver_core::scvx::{
             self, Buffers, ConstraintLayout, Layout, Model, Observer, SubproblemDims,
