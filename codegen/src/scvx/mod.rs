@@ -858,3 +858,146 @@ fn solver_tokens(model: &Model, st: &ScvxStructure) -> TokenStream {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use solver_core::scvx::Values;
+
+    fn quadrotor() -> Model {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../generated/problems/quadrotor_racing.traj");
+        crate::problem::lower::lower(&crate::problem::parse_file(&path).expect("parse"))
+    }
+
+    /// Deterministic pseudo-random values for every quantity of the walk.
+    struct Noise;
+
+    fn h(a: usize, b: usize, c: usize, tag: usize) -> f64 {
+        let mut x = (a as u64) << 40 ^ (b as u64) << 20 ^ (c as u64) ^ (tag as u64) << 56;
+        x ^= x >> 33;
+        x = x.wrapping_mul(0xff51_afd7_ed55_8ccd);
+        x ^= x >> 33;
+        (x % 2001) as f64 / 1000.0 - 1.0
+    }
+
+    impl Values<f64> for Noise {
+        fn phi(&self, k: usize, i: usize, j: usize) -> f64 {
+            h(k, i, j, 1)
+        }
+        fn bm(&self, k: usize, i: usize, j: usize) -> f64 {
+            h(k, i, j, 2)
+        }
+        fn bp(&self, k: usize, i: usize, j: usize) -> f64 {
+            h(k, i, j, 3)
+        }
+        fn sd(&self, k: usize, i: usize) -> f64 {
+            h(k, i, 0, 4)
+        }
+        fn xprop(&self, k: usize, i: usize) -> f64 {
+            h(k, i, 0, 5)
+        }
+        fn xbar(&self, k: usize, i: usize) -> f64 {
+            h(k, i, 0, 6)
+        }
+        fn ubar(&self, k: usize, j: usize) -> f64 {
+            h(k, j, 0, 7)
+        }
+        fn sbar(&self, k: usize) -> f64 {
+            h(k, 0, 0, 8)
+        }
+        fn xscale(&self, i: usize) -> (f64, f64) {
+            (2.0 + h(i, 0, 0, 9), h(i, 0, 0, 10))
+        }
+        fn uscale(&self, j: usize) -> (f64, f64) {
+            (2.0 + h(j, 0, 0, 11), h(j, 0, 0, 12))
+        }
+        fn sscale(&self) -> (f64, f64) {
+            (3.0, 1.5)
+        }
+        fn initial(&self, i: usize) -> f64 {
+            h(i, 0, 0, 13)
+        }
+        fn final_(&self, i: usize) -> f64 {
+            h(i, 0, 0, 14)
+        }
+        fn ctcs_eps(&self) -> f64 {
+            1e-4
+        }
+        fn c(&self, off: usize) -> f64 {
+            h(off, 0, 0, 15)
+        }
+        fn jx(&self, off: usize) -> f64 {
+            h(off, 0, 0, 16)
+        }
+        fn ju(&self, off: usize) -> f64 {
+            h(off, 0, 0, 17)
+        }
+    }
+
+    #[derive(Default)]
+    struct Triplets {
+        a: Vec<(usize, usize, f64)>,
+        g: Vec<(usize, usize, f64)>,
+    }
+
+    impl Sink<f64> for Triplets {
+        fn a(&mut self, row: usize, col: usize, v: f64) {
+            self.a.push((row, col, v));
+        }
+        fn b(&mut self, _: usize, _: f64) {}
+        fn g(&mut self, row: usize, col: usize, v: f64) {
+            self.g.push((row, col, v));
+        }
+        fn h(&mut self, _: usize, _: f64) {}
+    }
+
+    #[test]
+    fn slots_reproduce_the_summed_triplets() {
+        let st = ScvxStructure::from_model(&quadrotor()).expect("structure");
+        let mut t = Triplets::default();
+        st.layout.with_layout(|lay| assemble(lay, &Noise, &mut t));
+        for (trip, csc, slot) in [
+            (&t.a, &st.socp.a, &st.a_slot),
+            (&t.g, &st.socp.g, &st.g_slot),
+        ] {
+            let reference = Csc::from_triplets(csc.nrows, csc.ncols, trip);
+            assert_eq!(reference.colptr, csc.colptr);
+            assert_eq!(reference.rowval, csc.rowval);
+            let mut vals = vec![0.0; csc.nnz()];
+            assert_eq!(slot.len(), trip.len());
+            for (&s, &(_, _, v)) in slot.iter().zip(trip.iter()) {
+                vals[s] += v;
+            }
+            for (a, b) in vals.iter().zip(&reference.nzval) {
+                assert!((a - b).abs() <= 1e-15 * (1.0 + b.abs()), "{a} vs {b}");
+            }
+        }
+    }
+
+    #[test]
+    fn quadrotor_subproblem_sizes() {
+        let st = ScvxStructure::from_model(&quadrotor()).expect("structure");
+        let (nx, nu, n) = (14, 6, 22);
+        // node blocks, dilations, split virtual controls, no buffers
+        assert_eq!(st.dims.n, n * (nx + nu) + (n - 1) + 2 * (n - 1) * nx);
+        assert_eq!(st.dims.buffers, 0);
+        assert_eq!(st.dims.num_soc, 0);
+        // dynamics, the fixed boundary values and the two zero force
+        // components (equal bounds) at every node
+        let fixed0 = 7; // r, v, y
+        let fixed_f = 3; // r
+        assert_eq!(st.dims.p, (n - 1) * nx + fixed0 + fixed_f + 2 * n);
+        assert_eq!(st.analysis.dims().n, st.dims.n);
+    }
+
+    #[test]
+    fn transition_pattern_is_the_reachability_closure() {
+        // x0' = x1, x1' = x2, x2' = 0, x3' = x3
+        let r = transition_pattern(4, &[0, 1, 3], &[1, 2, 3]);
+        assert!(r[0][0] && r[0][1] && r[0][2] && !r[0][3]);
+        assert!(!r[1][0] && r[1][1] && r[1][2]);
+        assert!(!r[2][0] && !r[2][1] && r[2][2]);
+        assert!(r[3][3] && !r[3][0]);
+    }
+}
