@@ -11,6 +11,7 @@
 //!   unrolled dynamics and Jacobians.
 #![forbid(unsafe_code)]
 
+pub mod format;
 pub mod problem;
 pub mod scvx;
 pub mod socp;

@@ -34,7 +34,7 @@ fn module_body(tokens: TokenStream) -> (String, String) {
         attrs: inner,
         items,
     };
-    (m.ident.to_string(), prettyplease::unparse(&body))
+    (m.ident.to_string(), codegen::format::unparse(&body))
 }
 
 #[test]

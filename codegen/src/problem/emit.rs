@@ -1148,7 +1148,7 @@ pub fn model_tokens_with(model: &Model, real: Real) -> TokenStream {
 pub fn model_source(model: &Model, real: Real) -> String {
     let tokens = model_tokens_with(model, real);
     match syn::parse2::<syn::File>(tokens.clone()) {
-        Ok(file) => prettyplease::unparse(&file),
+        Ok(file) => crate::format::unparse(&file),
         Err(e) => format!("// emission produced invalid tokens: {e}\n{tokens}"),
     }
 }
@@ -1195,7 +1195,7 @@ pub fn crate_files(model: &Model, real: Real, source_name: &str) -> Vec<(String,
         }
     };
     let lib = match syn::parse2::<syn::File>(lib_tokens) {
-        Ok(f) => prettyplease::unparse(&f),
+        Ok(f) => crate::format::unparse(&f),
         Err(e) => format!("// {e}\n"),
     };
     let cargo = format!(

@@ -816,7 +816,7 @@ pub fn emit_lib(
     };
     let syntax: syn::File = syn::parse2(file)
         .map_err(|e| SocpError::Ordering(format!("internal: emitted code does not parse: {e}")))?;
-    Ok(prettyplease::unparse(&syntax))
+    Ok(crate::format::unparse(&syntax))
 }
 
 fn cargo_toml(options: &EmitOptions) -> String {

@@ -132,13 +132,8 @@ pub const CONTROL_LOWER: [Option<Real>; NU] = [Some(0.0), Some(-1.0)];
 /// Upper control bounds (`None`: inactive).
 pub const CONTROL_UPPER: [Option<Real>; NU] = [Some(2.0), Some(1.0)];
 /// Fixed initial state components (`None`: free).
-pub const INITIAL_STATE: [Option<Real>; NX] = [
-    Some(0.0),
-    Some(0.0),
-    Some(0.0),
-    Some(0.0),
-    Some(0.0),
-];
+pub const INITIAL_STATE: [Option<Real>; NX] =
+    [Some(0.0), Some(0.0), Some(0.0), Some(0.0), Some(0.0)];
 /// Fixed final state components (`None`: free).
 pub const FINAL_STATE: [Option<Real>; NX] = [Some(2.0), Some(2.0), None, None, None];
 /// State guess at every node.
@@ -149,12 +144,7 @@ pub const STATE_GUESS: [[Real; NX]; NODES] = [
     [2.0, 2.0, 0.0, 0.0, 0.0],
 ];
 /// Control guess at every node.
-pub const CONTROL_GUESS: [[Real; NU]; NODES] = [
-    [1.0, 0.0],
-    [1.0, 0.0],
-    [1.0, 0.0],
-    [1.0, 0.0],
-];
+pub const CONTROL_GUESS: [[Real; NU]; NODES] = [[1.0, 0.0], [1.0, 0.0], [1.0, 0.0], [1.0, 0.0]];
 /// Objective: (state component, weight) at the last node.
 pub const OBJECTIVE_FINAL_STATE: [(usize, Real); 1] = [(4, 1.0)];
 /// Objective: weight of the final time.
@@ -174,13 +164,7 @@ pub const B_ROWS: [usize; 4] = [0, 1, 2, 4];
 /// Column of each entry of `df/du`.
 pub const B_COLS: [usize; 4] = [0, 0, 1, 1];
 /// The dilated dynamics `f = s * f(x, u, p)` (derivative with respect to normalized time).
-pub fn dynamics(
-    x: &[Real; NX],
-    u: &[Real; NU],
-    s: Real,
-    p: &Params,
-    f: &mut [Real; NX],
-) {
+pub fn dynamics(x: &[Real; NX], u: &[Real; NU], s: Real, p: &Params, f: &mut [Real; NX]) {
     let t0: Real = Float::cos(x[2]);
     let t1: Real = u[0] * t0;
     let t2: Real = t1 * s;

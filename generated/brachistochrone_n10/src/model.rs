@@ -166,13 +166,7 @@ pub const B_ROWS: [usize; 3] = [0, 1, 2];
 /// Column of each entry of `df/du`.
 pub const B_COLS: [usize; 3] = [0, 0, 0];
 /// The dilated dynamics `f = s * f(x, u, p)` (derivative with respect to normalized time).
-pub fn dynamics(
-    x: &[Real; NX],
-    u: &[Real; NU],
-    s: Real,
-    p: &Params,
-    f: &mut [Real; NX],
-) {
+pub fn dynamics(x: &[Real; NX], u: &[Real; NU], s: Real, p: &Params, f: &mut [Real; NX]) {
     let _ = p;
     let t0: Real = Float::sin(u[0]);
     let t1: Real = x[2] * t0;

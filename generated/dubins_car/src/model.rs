@@ -122,30 +122,16 @@ pub const FINAL_TIME: FinalTime = FinalTime::Free {
 /// Bounds of the time-dilation factor `s`.
 pub const DILATION_BOUNDS: (Real, Real) = (0.02, 20.0);
 /// Lower state bounds (`None`: inactive).
-pub const STATE_LOWER: [Option<Real>; NX] = [
-    Some(-5.0),
-    Some(-5.0),
-    Some(-6.283185307179586),
-    None,
-];
+pub const STATE_LOWER: [Option<Real>; NX] =
+    [Some(-5.0), Some(-5.0), Some(-6.283185307179586), None];
 /// Upper state bounds (`None`: inactive).
-pub const STATE_UPPER: [Option<Real>; NX] = [
-    Some(5.0),
-    Some(5.0),
-    Some(6.283185307179586),
-    None,
-];
+pub const STATE_UPPER: [Option<Real>; NX] = [Some(5.0), Some(5.0), Some(6.283185307179586), None];
 /// Lower control bounds (`None`: inactive).
 pub const CONTROL_LOWER: [Option<Real>; NU] = [Some(0.0), Some(-5.0)];
 /// Upper control bounds (`None`: inactive).
 pub const CONTROL_UPPER: [Option<Real>; NU] = [Some(10.0), Some(5.0)];
 /// Fixed initial state components (`None`: free).
-pub const INITIAL_STATE: [Option<Real>; NX] = [
-    Some(0.0),
-    Some(-2.0),
-    Some(0.0),
-    Some(0.0),
-];
+pub const INITIAL_STATE: [Option<Real>; NX] = [Some(0.0), Some(-2.0), Some(0.0), Some(0.0)];
 /// Fixed final state components (`None`: free).
 pub const FINAL_STATE: [Option<Real>; NX] = [Some(0.0), Some(2.0), None, None];
 /// State guess at every node.
@@ -189,13 +175,7 @@ pub const B_ROWS: [usize; 3] = [0, 1, 2];
 /// Column of each entry of `df/du`.
 pub const B_COLS: [usize; 3] = [0, 0, 1];
 /// The dilated dynamics `f = s * f(x, u, p)` (derivative with respect to normalized time).
-pub fn dynamics(
-    x: &[Real; NX],
-    u: &[Real; NU],
-    s: Real,
-    p: &Params,
-    f: &mut [Real; NX],
-) {
+pub fn dynamics(x: &[Real; NX], u: &[Real; NU], s: Real, p: &Params, f: &mut [Real; NX]) {
     let t0: Real = Float::sin(x[2]);
     let t1: Real = u[0] * t0;
     let t2: Real = t1 * s;

@@ -220,13 +220,7 @@ pub const B_ROWS: [usize; 6] = [3, 4, 5, 7, 7, 7];
 /// Column of each entry of `df/du`.
 pub const B_COLS: [usize; 6] = [0, 1, 2, 0, 1, 2];
 /// The dilated dynamics `f = s * f(x, u, p)` (derivative with respect to normalized time).
-pub fn dynamics(
-    x: &[Real; NX],
-    u: &[Real; NU],
-    s: Real,
-    p: &Params,
-    f: &mut [Real; NX],
-) {
+pub fn dynamics(x: &[Real; NX], u: &[Real; NU], s: Real, p: &Params, f: &mut [Real; NX]) {
     let t0: Real = x[3] * s;
     let t1: Real = x[4] * s;
     let t2: Real = x[5] * s;

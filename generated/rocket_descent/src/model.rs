@@ -136,17 +136,9 @@ pub const STATE_UPPER: [Option<Real>; NX] = [
     None,
 ];
 /// Lower control bounds (`None`: inactive).
-pub const CONTROL_LOWER: [Option<Real>; NU] = [
-    Some(-18600.0),
-    Some(-18600.0),
-    Some(-18600.0),
-];
+pub const CONTROL_LOWER: [Option<Real>; NU] = [Some(-18600.0), Some(-18600.0), Some(-18600.0)];
 /// Upper control bounds (`None`: inactive).
-pub const CONTROL_UPPER: [Option<Real>; NU] = [
-    Some(18600.0),
-    Some(18600.0),
-    Some(18600.0),
-];
+pub const CONTROL_UPPER: [Option<Real>; NU] = [Some(18600.0), Some(18600.0), Some(18600.0)];
 /// Fixed initial state components (`None`: free).
 pub const INITIAL_STATE: [Option<Real>; NX] = [
     Some(2000.0),
@@ -192,7 +184,16 @@ pub const STATE_GUESS: [[Real; NX]; NODES] = [
         1905.0,
         0.0,
     ],
-    [1333.3333333333335, 0.0, 1000.0, 53.333333333333336, 20.0, -50.0, 1905.0, 0.0],
+    [
+        1333.3333333333335,
+        0.0,
+        1000.0,
+        53.333333333333336,
+        20.0,
+        -50.0,
+        1905.0,
+        0.0,
+    ],
     [
         1111.1111111111113,
         0.0,
@@ -213,7 +214,16 @@ pub const STATE_GUESS: [[Real; NX]; NODES] = [
         1905.0,
         0.0,
     ],
-    [666.6666666666667, 0.0, 500.0, 26.66666666666667, 10.0, -25.0, 1905.0, 0.0],
+    [
+        666.6666666666667,
+        0.0,
+        500.0,
+        26.66666666666667,
+        10.0,
+        -25.0,
+        1905.0,
+        0.0,
+    ],
     [
         444.44444444444434,
         0.0,
@@ -268,13 +278,7 @@ pub const B_ROWS: [usize; 9] = [3, 4, 5, 6, 6, 6, 7, 7, 7];
 /// Column of each entry of `df/du`.
 pub const B_COLS: [usize; 9] = [0, 1, 2, 0, 1, 2, 0, 1, 2];
 /// The dilated dynamics `f = s * f(x, u, p)` (derivative with respect to normalized time).
-pub fn dynamics(
-    x: &[Real; NX],
-    u: &[Real; NU],
-    s: Real,
-    p: &Params,
-    f: &mut [Real; NX],
-) {
+pub fn dynamics(x: &[Real; NX], u: &[Real; NU], s: Real, p: &Params, f: &mut [Real; NX]) {
     let _ = p;
     let t0: Real = x[3] * s;
     let t1: Real = x[4] * s;
