@@ -3,7 +3,7 @@
 
 use super::cones::{Cones, HessEntry};
 use super::ldl;
-use super::linalg::norm_inf;
+use super::linalg::{copy, norm_inf};
 use super::pattern::KktPattern;
 use crate::float::Float;
 
@@ -178,7 +178,7 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
         b: &[F],
         res: &mut [F],
     ) {
-        res.copy_from_slice(b);
+        copy(b, res);
         for (j, w) in pat.kkt_colptr.windows(2).enumerate() {
             let xj = x.get(j).copied().unwrap_or(F::ZERO);
             let off = w[1].saturating_sub(1).max(w[0]);
@@ -208,7 +208,7 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
         b: &[F],
         res: &mut [F],
     ) {
-        res.copy_from_slice(b);
+        copy(b, res);
         for (j, w) in pat.kkt_colptr.windows(2).enumerate() {
             let (xa, xb) = match x.get(2 * j..2 * j + 2) {
                 Some(p) => (p[0], p[1]),
@@ -357,7 +357,7 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
         for (b, &i) in bperm.iter_mut().zip(pat.perm) {
             *b = rhs.get(i).copied().unwrap_or(F::ZERO);
         }
-        xperm.copy_from_slice(bperm);
+        copy(bperm, xperm);
         ldl::solve_in_place(pat, self.lx, self.dinv, xperm);
         if refine.enable {
             let normb = norm_inf(bperm);
@@ -368,7 +368,7 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
                     break;
                 }
                 let last = norme;
-                corr.copy_from_slice(res);
+                copy(res, corr);
                 ldl::solve_in_place(pat, self.lx, self.dinv, corr);
                 // candidate x + dx, its residual into res
                 for (c, x) in corr.iter_mut().zip(xperm.iter()) {
@@ -379,11 +379,11 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
                 let ratio = last / norme;
                 if !(ratio >= refine.stop_ratio) {
                     if ratio > F::ONE {
-                        xperm.copy_from_slice(corr);
+                        copy(corr, xperm);
                     }
                     break;
                 }
-                xperm.copy_from_slice(corr);
+                copy(corr, xperm);
             }
         }
         for (x, &i) in xperm.iter().zip(pat.perm) {

@@ -245,10 +245,11 @@ impl KktPattern<'_> {
             nzval: self.kkt_rowval,
         };
         kkt.check()?;
-        for j in 0..nk {
+        for (j, w) in self.kkt_colptr.windows(2).enumerate() {
             // every column ends with its diagonal (upper triangle, sorted rows)
-            let last = self.kkt_colptr[j + 1]
+            let last = w[1]
                 .checked_sub(1)
+                .filter(|&p| p >= w[0])
                 .and_then(|p| self.kkt_rowval.get(p));
             if last != Some(&j) {
                 return Err(PatternError::NotUpperTriangular);
@@ -273,12 +274,14 @@ impl KktPattern<'_> {
             nzval: self.l_rowval,
         };
         l.check()?;
-        for j in 0..nk {
-            let p = self.etree[j];
+        for (j, (&p, w)) in self.etree.iter().zip(self.l_colptr.windows(2)).enumerate() {
             if p != NO_PARENT && (p <= j || p >= nk) {
                 return Err(PatternError::Mismatch);
             }
-            let col = &self.l_rowval[self.l_colptr[j]..self.l_colptr[j + 1]];
+            let col = self
+                .l_rowval
+                .get(w[0]..w[1])
+                .ok_or(PatternError::ColumnPointers)?;
             if col.first().is_some_and(|&r| r <= j) {
                 return Err(PatternError::NotUpperTriangular);
             }
@@ -291,15 +294,18 @@ impl KktPattern<'_> {
             nzval: self.lrow_col,
         };
         lr.check()?;
-        for k in 0..nk {
-            for t in self.lrow_ptr[k]..self.lrow_ptr[k + 1] {
-                let j = self.lrow_col[t];
-                let pos = self.lrow_pos[t];
-                if j >= k
-                    || pos < self.l_colptr[j]
-                    || pos >= self.l_colptr[j + 1]
-                    || self.l_rowval[pos] != k
-                {
+        for (k, w) in self.lrow_ptr.windows(2).enumerate() {
+            let (Some(cols), Some(poss)) =
+                (self.lrow_col.get(w[0]..w[1]), self.lrow_pos.get(w[0]..w[1]))
+            else {
+                return Err(PatternError::ColumnPointers);
+            };
+            for (&j, &pos) in cols.iter().zip(poss) {
+                let (Some(&c0), Some(&c1)) = (self.l_colptr.get(j), self.l_colptr.get(j + 1))
+                else {
+                    return Err(PatternError::Mismatch);
+                };
+                if j >= k || pos < c0 || pos >= c1 || self.l_rowval.get(pos) != Some(&k) {
                     return Err(PatternError::Mismatch);
                 }
             }
