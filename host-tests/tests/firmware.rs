@@ -826,9 +826,6 @@ fn panic_never(kind: Kind) {
 }
 
 #[test]
-#[ignore = "panic sites remain in solver-core: KktPattern::check (conic/pattern.rs:281 slice range, \
-            :296 and :301 bounds checks, from solve -> check_against_pattern) and \
-            Kkt::residual (conic/kkt.rs:181 copy_from_slice length check)"]
 fn conic_solve_links_without_panic_paths() {
     panic_never(Kind::Conic);
 }

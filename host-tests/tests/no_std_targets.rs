@@ -135,8 +135,6 @@ fn conic_crates_build_for_cortex_m_and_are_clippy_clean() {
 }
 
 #[test]
-#[ignore = "model crates do not build for 32-bit targets: the SCvx emitter (codegen/src/scvx/mod.rs, \
-            usize literals) writes NO_PARENT as 18446744073709551615"]
 fn model_crates_build_for_cortex_m_and_are_clippy_clean() {
     let crates = names(false);
     assert!(!crates.is_empty(), "no model crate under generated/");
