@@ -71,3 +71,15 @@ fn macro_errors_become_compile_errors_with_a_stub_module() {
         "{out}"
     );
 }
+
+#[test]
+fn scalar_setting_selects_f32_through_both_doors() {
+    let text = "problem lite; settings { scalar: f32, nodes: 3 } state x { initial: 0 } control u; time { final: 1.0 } dynamics { d/dt x = u; }";
+    let spec = codegen::problem::parse_str(text, "lite.traj").unwrap_or_else(|e| panic!("{e}"));
+    let model = lower::lower(&spec);
+    assert_eq!(emit::scalar_of(&model), emit::Real::F32);
+    let from_file = emit::model_source(&model, emit::scalar_of(&model));
+    assert!(from_file.contains("pub type Real = f32;"));
+    let expansion = expand_macro(TokenStream::from_str(text).expect("tokens")).to_string();
+    assert!(expansion.contains("pub type Real = f32 ;"), "{expansion}");
+}

@@ -15,7 +15,7 @@ pub enum ProblemCommand {
         /// Output crate directory (created or overwritten).
         #[arg(long)]
         out: PathBuf,
-        /// Emit `pub type Real = f32;` instead of `f64`.
+        /// Emit `pub type Real = f32;` (overrides the `scalar` setting).
         #[arg(long)]
         f32: bool,
     },
@@ -66,13 +66,19 @@ pub fn run(cmd: ProblemCommand) -> ExitCode {
     }
 }
 
-/// Parses `file` and writes the generated crate into `out`.
+/// Parses `file` and writes the generated crate into `out`; `Real::F32`
+/// forces single precision, otherwise the problem's `scalar` setting decides.
 ///
 /// # Errors
 /// The rendered diagnostics, or an I/O error message.
 pub fn generate(file: &Path, out: &Path, real: Real) -> Result<(), String> {
     let spec = super::parse_file(file).map_err(|e| e.to_string())?;
     let model = super::lower::lower(&spec);
+    let real = if real == Real::F32 {
+        Real::F32
+    } else {
+        emit::scalar_of(&model)
+    };
     let source = file
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())

@@ -537,9 +537,18 @@ fn unused_guard(used: &BTreeSet<&'static str>, all: &[&'static str]) -> TokenStr
     quote!(#(let _ = #unused;)*)
 }
 
-/// Tokens of the model module body.
+/// Tokens of the model module body, with the scalar of the `scalar` setting.
 pub fn model_tokens(model: &Model) -> TokenStream {
-    model_tokens_with(model, Real::F64)
+    model_tokens_with(model, scalar_of(model))
+}
+
+/// The scalar chosen by the problem's `scalar` setting.
+pub fn scalar_of(model: &Model) -> Real {
+    if model.settings.single_precision {
+        Real::F32
+    } else {
+        Real::F64
+    }
 }
 
 /// Tokens of the model module body with the chosen scalar.

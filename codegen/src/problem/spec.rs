@@ -110,6 +110,8 @@ pub struct Settings {
     pub ctcs_tolerance: f64,
     /// Also impose finite state bounds continuously (CTCS).
     pub bounds_ctcs: bool,
+    /// Emit `Real = f32` (setting `scalar: f32`) instead of `f64`.
+    pub single_precision: bool,
     /// Factor by which the adaptive trust-region weight grows or shrinks.
     pub trust_region_factor: f64,
     /// Largest ratio between the adapted and the initial weight.
@@ -132,6 +134,7 @@ impl Default for Settings {
             max_iterations: 200,
             ctcs_tolerance: 1e-4,
             bounds_ctcs: false,
+            single_precision: false,
             trust_region_factor: 2.0,
             max_weight_scaling: 100.0,
         }
@@ -1515,6 +1518,14 @@ fn settings(c: &mut Checker, fields: &[Field]) {
                 Some("foh") => c.settings.discretization = Hold::Foh,
                 Some("zoh") => c.settings.discretization = Hold::Zoh,
                 _ => c.err(span, "expected `foh` or `zoh`"),
+            }
+            continue;
+        }
+        if key == "scalar" {
+            match word(&f.value).as_deref() {
+                Some("f64") => c.settings.single_precision = false,
+                Some("f32") => c.settings.single_precision = true,
+                _ => c.err(span, "expected `f64` or `f32`"),
             }
             continue;
         }
