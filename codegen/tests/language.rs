@@ -281,3 +281,25 @@ dynamics { d/dt p = u; }";
     // The guess joins the given components and takes 0 for the free ones.
     assert_eq!(m.state_guess[1], vec![0.5, 0.0, 1.5]);
 }
+
+#[test]
+fn sums_over_parameter_arrays() {
+    let s = spec(
+        "param pts: [[3]; 3] = [[1, 0, 0], [0, 2, 0], [0, 0, 3]];
+param wts: [[]; 3] = [1, 10, 100];
+constraint c at [0]: sum(k in pts: wts[k] * sumsq(v - pts[k])) == 0;",
+    );
+    let d = |p: [f64; 3]| V.iter().zip(p).map(|(a, b)| (a - b) * (a - b)).sum::<f64>();
+    let expect = d([1.0, 0.0, 0.0]) + 10.0 * d([0.0, 2.0, 0.0]) + 100.0 * d([0.0, 0.0, 3.0]);
+    assert_close(&map(&s, "c", Q, V, W), &[expect]);
+    let nested = "param pts: [[3]; 3] = [[1, 0, 0], [0, 2, 0], [0, 0, 3]];
+constraint c[i in pts] at [0]: sum(k in pts: norm2(v - pts[k])) <= 1;";
+    let text = format!(
+        "problem n; state v: [3] {{ initial: 0 }} control w: [3]; time {{ final: 1 }} dynamics {{ d/dt v = w; }} {nested}"
+    );
+    let e = parse_str(&text, "n.traj")
+        .err()
+        .map(|e| e.rendered)
+        .unwrap_or_default();
+    assert!(e.contains("cannot be nested in another loop"), "{e}");
+}

@@ -245,4 +245,6 @@ pub enum ExprKind {
     Neg(Box<Expr>),
     /// `a op b`.
     Binary(BinOp, Box<Expr>, Box<Expr>),
+    /// `sum(i in ARRAY: body)`: a sum over the elements of a parameter array.
+    SumOver(Ident, Ident, Box<Expr>),
 }

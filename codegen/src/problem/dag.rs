@@ -111,6 +111,8 @@ pub enum Op {
     Min(NodeId, NodeId),
     /// `max(a, b)` (`a` when `a >= b`)
     Max(NodeId, NodeId),
+    /// Sum over `i < count` of `a` evaluated at loop element `i`.
+    LoopSum(NodeId, u32),
 }
 
 impl Op {
@@ -119,7 +121,7 @@ impl Op {
         let z = NodeId(0);
         match *self {
             Op::Const(_) | Op::Leaf(_) => ([z, z], 0),
-            Op::Neg(a) | Op::Powi(a, _) | Op::Call(_, a) => ([a, z], 1),
+            Op::Neg(a) | Op::Powi(a, _) | Op::Call(_, a) | Op::LoopSum(a, _) => ([a, z], 1),
             Op::Add(a, b)
             | Op::Sub(a, b)
             | Op::Mul(a, b)
@@ -452,6 +454,10 @@ impl Dag {
                 let den = self.add(x2, y2);
                 self.div(num, den)
             }
+            Op::LoopSum(a, count) => {
+                let da = self.diff(a, v);
+                self.op(Op::LoopSum(da, count))
+            }
             Op::Min(a, b) | Op::Max(a, b) => {
                 // min: a when a <= b, so the b-branch is taken when a - b > 0;
                 // max: a when a >= b, so the b-branch is taken when b - a > 0.
@@ -527,7 +533,7 @@ impl Dag {
         let d = match self.get(id) {
             Op::Leaf(_) => 1,
             Op::Add(a, b) | Op::Sub(a, b) => self.degree(a, memo).max(self.degree(b, memo)),
-            Op::Neg(a) => self.degree(a, memo),
+            Op::Neg(a) | Op::LoopSum(a, _) => self.degree(a, memo),
             Op::Mul(a, b) => {
                 let (da, db) = (self.degree(a, memo), self.degree(b, memo));
                 if da == 0 || db == 0 { da.max(db) } else { 2 }
@@ -541,6 +547,16 @@ impl Dag {
 
     /// Nodes reachable from `roots`, in an order where operands come first.
     pub fn topo(&self, roots: &[NodeId]) -> Vec<NodeId> {
+        self.topo_with(roots, true)
+    }
+
+    /// Like [`Dag::topo`], but without entering the summands of
+    /// `LoopSum` nodes (they are evaluated inside their loops).
+    pub fn topo_outside_loops(&self, roots: &[NodeId]) -> Vec<NodeId> {
+        self.topo_with(roots, false)
+    }
+
+    fn topo_with(&self, roots: &[NodeId], into_loops: bool) -> Vec<NodeId> {
         let mut seen = vec![false; self.nodes.len()];
         let mut out = Vec::new();
         let mut stack: Vec<(NodeId, bool)> = roots.iter().rev().map(|&r| (r, false)).collect();
@@ -555,7 +571,11 @@ impl Dag {
             }
             seen[i] = true;
             stack.push((id, true));
-            let (args, n) = self.get(id).args();
+            let op = self.get(id);
+            if !into_loops && matches!(op, Op::LoopSum(..)) {
+                continue;
+            }
+            let (args, n) = op.args();
             for &a in args[..n].iter().rev() {
                 if !seen[a.0 as usize] {
                     stack.push((a, false));

@@ -327,7 +327,8 @@ impl FnEmitter<'_> {
     fn expr(&mut self, op: Op) -> TokenStream {
         let o = |s: &mut Self, id| s.operand(id);
         match op {
-            Op::Const(_) | Op::Leaf(_) => quote!(),
+            // Leaves are inlined and loop sums emitted as loops by `body`.
+            Op::Const(_) | Op::Leaf(_) | Op::LoopSum(..) => quote!(),
             Op::Add(a, b) => {
                 let (a, b) = (o(self, a), o(self, b));
                 quote!(#a + #b)
@@ -453,11 +454,21 @@ impl FnEmitter<'_> {
     /// Straight-line body computing `outputs` (pairs of target tokens and nodes).
     fn body(&mut self, outputs: &[(TokenStream, NodeId)]) -> TokenStream {
         let roots: Vec<NodeId> = outputs.iter().map(|(_, n)| *n).collect();
-        let order = self.dag.topo(&roots);
+        let order = self.dag.topo_outside_loops(&roots);
         let mut lets = Vec::new();
         for id in order {
             let op = self.dag.get(id);
             if matches!(op, Op::Const(_) | Op::Leaf(_)) {
+                continue;
+            }
+            if let Op::LoopSum(term, count) = op {
+                let name = format_ident!("t{}", self.names.len());
+                self.names.insert(id, name.clone());
+                let block = self.loop_block(count as usize, &[(quote!(#name), term)]);
+                lets.push(quote! {
+                    let mut #name: Real = 0.0;
+                    #block
+                });
                 continue;
             }
             let e = self.expr(op);

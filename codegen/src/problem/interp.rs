@@ -108,6 +108,8 @@ pub fn apply<S: Scalar>(op: &Op, val: impl Fn(NodeId) -> S) -> S {
             let (x, y) = (val(a), val(b));
             if x.re() >= y.re() { x } else { y }
         }
+        // Constant summand (folding); `eval` sums over the elements.
+        Op::LoopSum(a, count) => S::from_f64(f64::from(count)) * val(a),
     }
 }
 
@@ -160,6 +162,23 @@ pub fn eval<S: Scalar>(dag: &Dag, roots: &[NodeId], env: &Env<'_, S>) -> Vec<S> 
                     S::from_f64(v)
                 }
             },
+            Op::LoopSum(term, count) => {
+                let mut acc = S::from_f64(0.0);
+                for i in 0..count as usize {
+                    let e = Env {
+                        x: env.x,
+                        u: env.u,
+                        s: env.s.clone(),
+                        params: env.params,
+                        elem_sizes: env.elem_sizes,
+                        index: i,
+                    };
+                    if let Some(t) = eval(dag, &[term], &e).into_iter().next() {
+                        acc = acc + t;
+                    }
+                }
+                acc
+            }
             _ => apply(&op, |a| vals[a.0 as usize].clone().unwrap_or(nan.clone())),
         };
         vals[id.0 as usize] = Some(v);

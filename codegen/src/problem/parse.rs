@@ -24,6 +24,7 @@
 //! product   := unary (("*" | "/") unary)*; unary := "-" unary | power;
 //! power     := postfix ["^" unary]; postfix := primary ("[" index,* "]")*
 //! primary   := NUMBER | IDENT | IDENT "(" expr,* ")" | "[" expr,* "]" | "(" expr ")"
+//!            | "sum" "(" IDENT "in" IDENT ":" expr ")"
 //! ```
 
 use super::ast::*;
@@ -578,6 +579,25 @@ fn parse_primary(input: ParseStream) -> syn::Result<Expr> {
     }
     if input.peek(syn::Ident::peek_any) {
         let name: Ident = input.call(Ident::parse_any)?;
+        if name == "sum" && input.peek(syn::token::Paren) && {
+            let f = input.fork();
+            let content;
+            let _ = parenthesized!(content in f);
+            content.peek(syn::Ident) && content.peek2(Token![in])
+        } {
+            let content;
+            let p = parenthesized!(content in input);
+            let index: Ident = content.call(Ident::parse_any)?;
+            content.parse::<Token![in]>()?;
+            let array: Ident = content.call(Ident::parse_any)?;
+            content.parse::<Token![:]>()?;
+            let body = parse_expr(&content)?;
+            let span = name.span().join(p.span.close()).unwrap_or(name.span());
+            return Ok(Expr {
+                kind: ExprKind::SumOver(index, array, Box::new(body)),
+                span,
+            });
+        }
         if input.peek(syn::token::Paren) {
             let content;
             let p = parenthesized!(content in input);

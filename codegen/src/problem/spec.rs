@@ -629,6 +629,32 @@ impl Checker {
             ExprKind::Array(elems) => self.array(elems, e.span, ctx),
             ExprKind::Index(base, args) => self.index(base, args, e.span, ctx),
             ExprKind::Call(f, args) => self.call(f, args, e.span, ctx),
+            ExprKind::SumOver(index, array, body) => {
+                if !ctx.symbols {
+                    return self.fail(e.span, "a sum over a parameter array is not a constant");
+                }
+                if ctx.loop_var.is_some() {
+                    return self.fail(
+                        e.span,
+                        "a sum over a parameter array cannot be nested in another loop",
+                    );
+                }
+                let pi = match self.names.get(&array.to_string()).cloned() {
+                    Some(Binding::Param(pi)) if self.params[pi].array.is_some() => pi,
+                    _ => {
+                        return self
+                            .fail(array.span(), format!("`{array}` is not an array parameter"));
+                    }
+                };
+                let count = self.params[pi].array.unwrap_or(0) as u32;
+                let name = index.to_string();
+                let inner = Ctx {
+                    symbols: true,
+                    loop_var: Some((name.as_str(), LoopCtx::Symbolic(pi))),
+                };
+                let v = self.eval(body, inner)?;
+                Ok(self.map1(&v, |d, x| d.op(Op::LoopSum(x, count))))
+            }
         }
     }
 

@@ -31,12 +31,15 @@ pub struct Params {
     pub target: [Real; 2],
     /// Runtime parameter `floor`.
     pub floor: Real,
+    /// Runtime parameter `waypoints`.
+    pub waypoints: [[Real; 2]; 3],
 }
 impl Params {
     /// The values written in the problem description.
     pub const DEFAULT: Params = Params {
         target: [1.2, 1.0],
         floor: -0.5,
+        waypoints: [[0.5, 1.0], [1.0, 1.2], [1.5, 0.5]],
     };
 }
 impl Default for Params {
@@ -208,13 +211,17 @@ pub const OBJECTIVE_TIME: Real = 0.0;
 /// CTCS integral states (each with `y(0) = 0`).
 pub const CTCS_STATES: [usize; 1] = [6];
 /// Nonzeros of `df/dx`.
-pub const A_NNZ: usize = 18;
+pub const A_NNZ: usize = 21;
 /// Nonzeros of `df/du`.
 pub const B_NNZ: usize = 6;
 /// Row of each entry of `df/dx`.
-pub const A_ROWS: [usize; 18] = [0, 1, 2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 6, 6, 6];
+pub const A_ROWS: [usize; 21] = [
+    0, 1, 2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 6, 6, 6, 7, 7, 7,
+];
 /// Column of each entry of `df/dx`.
-pub const A_COLS: [usize; 18] = [3, 4, 5, 0, 1, 2, 3, 0, 1, 2, 4, 0, 1, 2, 5, 0, 1, 2];
+pub const A_COLS: [usize; 21] = [
+    3, 4, 5, 0, 1, 2, 3, 0, 1, 2, 4, 0, 1, 2, 5, 0, 1, 2, 0, 1, 2,
+];
 /// Row of each entry of `df/du`.
 pub const B_ROWS: [usize; 6] = [3, 4, 5, 7, 7, 7];
 /// Column of each entry of `df/du`.
@@ -267,7 +274,21 @@ pub fn dynamics(x: &[Real; NX], u: &[Real; NU], s: Real, p: &Params, f: &mut [Re
     let t43: Real = t41 + t42;
     let t44: Real = t40 + t43;
     let t45: Real = 0.001 * t44;
-    let t46: Real = t45 * s;
+    let mut t46: Real = 0.0;
+    for elem_waypoints in p.waypoints.iter() {
+        let t47: Real = 0.8 * t9;
+        let t48: Real = t7 + t47;
+        let t49: Real = t48 + t6;
+        let t50: Real = t49 - elem_waypoints[0];
+        let t51: Real = t50 * t50;
+        let t52: Real = t35 - elem_waypoints[1];
+        let t53: Real = t52 * t52;
+        let t54: Real = t51 + t53;
+        t46 += t54;
+    }
+    let t47: Real = 0.1 * t46;
+    let t48: Real = t45 + t47;
+    let t49: Real = t48 * s;
     f[0] = t0;
     f[1] = t1;
     f[2] = t2;
@@ -275,7 +296,7 @@ pub fn dynamics(x: &[Real; NX], u: &[Real; NU], s: Real, p: &Params, f: &mut [Re
     f[4] = t23;
     f[5] = t28;
     f[6] = t39;
-    f[7] = t46;
+    f[7] = t49;
 }
 /// The dilated dynamics with its exact Jacobians: `a = df/dx` (entries at
 /// `A_ROWS[k], A_COLS[k]`), `b = df/du` (at `B_ROWS`, `B_COLS`) and the
@@ -337,50 +358,108 @@ pub fn dynamics_jacobians(
     let t43: Real = t41 + t42;
     let t44: Real = t40 + t43;
     let t45: Real = 0.001 * t44;
-    let t46: Real = t45 * s;
-    let t47: Real = 3.0 * t29;
-    let t48: Real = -t47;
-    let t49: Real = 1.6 * t30;
-    let t50: Real = t48 - t49;
-    let t51: Real = t50 - t34;
-    let t52: Real = 9.81 * t51;
-    let t53: Real = s * t52;
-    let t54: Real = -t53;
-    let t55: Real = -t34;
-    let t56: Real = t55 - t49;
-    let t57: Real = 9.81 * t56;
-    let t58: Real = s * t57;
-    let t59: Real = -t58;
-    let t60: Real = 9.81 * t34;
+    let mut t46: Real = 0.0;
+    for elem_waypoints in p.waypoints.iter() {
+        let t47: Real = 0.8 * t9;
+        let t48: Real = t7 + t47;
+        let t49: Real = t48 + t6;
+        let t50: Real = t49 - elem_waypoints[0];
+        let t51: Real = t50 * t50;
+        let t52: Real = t35 - elem_waypoints[1];
+        let t53: Real = t52 * t52;
+        let t54: Real = t51 + t53;
+        t46 += t54;
+    }
+    let t47: Real = 0.1 * t46;
+    let t48: Real = t45 + t47;
+    let t49: Real = t48 * s;
+    let t50: Real = 3.0 * t29;
+    let t51: Real = -t50;
+    let t52: Real = 1.6 * t30;
+    let t53: Real = t51 - t52;
+    let t54: Real = t53 - t34;
+    let t55: Real = 9.81 * t54;
+    let t56: Real = s * t55;
+    let t57: Real = -t56;
+    let t58: Real = -t34;
+    let t59: Real = t58 - t52;
+    let t60: Real = 9.81 * t59;
     let t61: Real = s * t60;
-    let t62: Real = (-0.1) * s;
-    let t63: Real = 0.8 * t9;
-    let t64: Real = t7 + t63;
-    let t65: Real = t64 + t6;
-    let t66: Real = if t36 > 0.0 { 1.0 } else { 0.0 };
-    let t67: Real = t65 * t66;
-    let t68: Real = 2.0 * t37;
-    let t69: Real = t67 * t68;
-    let t70: Real = s * t69;
-    let t71: Real = -t70;
-    let t72: Real = t63 + t6;
-    let t73: Real = t66 * t72;
-    let t74: Real = t68 * t73;
-    let t75: Real = s * t74;
-    let t76: Real = -t75;
-    let t77: Real = t6 * t66;
-    let t78: Real = t68 * t77;
-    let t79: Real = s * t78;
-    let t80: Real = -t79;
-    let t81: Real = 2.0 * u[0];
-    let t82: Real = 0.001 * t81;
-    let t83: Real = s * t82;
-    let t84: Real = 2.0 * u[1];
-    let t85: Real = 0.001 * t84;
+    let t62: Real = -t61;
+    let t63: Real = 9.81 * t34;
+    let t64: Real = s * t63;
+    let t65: Real = (-0.1) * s;
+    let t66: Real = 0.8 * t9;
+    let t67: Real = t7 + t66;
+    let t68: Real = t67 + t6;
+    let t69: Real = if t36 > 0.0 { 1.0 } else { 0.0 };
+    let t70: Real = t68 * t69;
+    let t71: Real = 2.0 * t37;
+    let t72: Real = t70 * t71;
+    let t73: Real = s * t72;
+    let t74: Real = -t73;
+    let t75: Real = t66 + t6;
+    let t76: Real = t69 * t75;
+    let t77: Real = t71 * t76;
+    let t78: Real = s * t77;
+    let t79: Real = -t78;
+    let t80: Real = t6 * t69;
+    let t81: Real = t71 * t80;
+    let t82: Real = s * t81;
+    let t83: Real = -t82;
+    let mut t84: Real = 0.0;
+    for elem_waypoints in p.waypoints.iter() {
+        let t85: Real = -t29;
+        let t86: Real = t85 - t31;
+        let t87: Real = t86 - t34;
+        let t88: Real = t68 - elem_waypoints[0];
+        let t89: Real = 2.0 * t88;
+        let t90: Real = t87 * t89;
+        let t91: Real = t35 - elem_waypoints[1];
+        let t92: Real = 2.0 * t91;
+        let t93: Real = t68 * t92;
+        let t94: Real = t90 + t93;
+        t84 += t94;
+    }
+    let t85: Real = 0.1 * t84;
     let t86: Real = s * t85;
-    let t87: Real = 2.0 * u[2];
-    let t88: Real = 0.001 * t87;
+    let mut t87: Real = 0.0;
+    for elem_waypoints in p.waypoints.iter() {
+        let t88: Real = t68 - elem_waypoints[0];
+        let t89: Real = 2.0 * t88;
+        let t90: Real = -t31;
+        let t91: Real = t90 - t34;
+        let t92: Real = t89 * t91;
+        let t93: Real = t35 - elem_waypoints[1];
+        let t94: Real = 2.0 * t93;
+        let t95: Real = t75 * t94;
+        let t96: Real = t92 + t95;
+        t87 += t96;
+    }
+    let t88: Real = 0.1 * t87;
     let t89: Real = s * t88;
+    let mut t90: Real = 0.0;
+    for elem_waypoints in p.waypoints.iter() {
+        let t91: Real = t35 - elem_waypoints[1];
+        let t92: Real = 2.0 * t91;
+        let t93: Real = t6 * t92;
+        let t94: Real = t68 - elem_waypoints[0];
+        let t95: Real = 2.0 * t94;
+        let t96: Real = t34 * t95;
+        let t97: Real = t93 - t96;
+        t90 += t97;
+    }
+    let t91: Real = 0.1 * t90;
+    let t92: Real = s * t91;
+    let t93: Real = 2.0 * u[0];
+    let t94: Real = 0.001 * t93;
+    let t95: Real = s * t94;
+    let t96: Real = 2.0 * u[1];
+    let t97: Real = 0.001 * t96;
+    let t98: Real = s * t97;
+    let t99: Real = 2.0 * u[2];
+    let t100: Real = 0.001 * t99;
+    let t101: Real = s * t100;
     f[0] = t0;
     f[1] = t1;
     f[2] = t2;
@@ -388,31 +467,34 @@ pub fn dynamics_jacobians(
     f[4] = t23;
     f[5] = t28;
     f[6] = t39;
-    f[7] = t46;
+    f[7] = t49;
     a[0] = s;
     a[1] = s;
     a[2] = s;
-    a[3] = t54;
-    a[4] = t59;
-    a[5] = t61;
-    a[6] = t62;
-    a[7] = t59;
-    a[8] = t59;
-    a[9] = t61;
-    a[10] = t62;
-    a[11] = t61;
-    a[12] = t61;
-    a[13] = t61;
-    a[14] = t62;
-    a[15] = t71;
-    a[16] = t76;
-    a[17] = t80;
+    a[3] = t57;
+    a[4] = t62;
+    a[5] = t64;
+    a[6] = t65;
+    a[7] = t62;
+    a[8] = t62;
+    a[9] = t64;
+    a[10] = t65;
+    a[11] = t64;
+    a[12] = t64;
+    a[13] = t64;
+    a[14] = t65;
+    a[15] = t74;
+    a[16] = t79;
+    a[17] = t83;
+    a[18] = t86;
+    a[19] = t89;
+    a[20] = t92;
     b[0] = s;
     b[1] = s;
     b[2] = s;
-    b[3] = t83;
-    b[4] = t86;
-    b[5] = t89;
+    b[3] = t95;
+    b[4] = t98;
+    b[5] = t101;
     ds[0] = x[3];
     ds[1] = x[4];
     ds[2] = x[5];
@@ -420,7 +502,7 @@ pub fn dynamics_jacobians(
     ds[4] = t22;
     ds[5] = t27;
     ds[6] = t38;
-    ds[7] = t45;
+    ds[7] = t48;
 }
 /// How a constraint enters the convex subproblem.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
