@@ -247,9 +247,16 @@ struct FnEmitter<'a> {
     names: HashMap<NodeId, Ident>,
     used: BTreeSet<&'static str>,
     loop_params: BTreeSet<u32>,
+    next: usize,
 }
 
 impl FnEmitter<'_> {
+    /// A new temporary name, unique within the function.
+    fn fresh(&mut self) -> Ident {
+        self.next += 1;
+        format_ident!("t{}", self.next - 1)
+    }
+
     fn param_name(&self, param: u32) -> Ident {
         let p = &self.model.params[param as usize];
         format_ident!("{}", p.name)
@@ -401,9 +408,25 @@ impl FnEmitter<'_> {
     /// A `for` loop over the parameter arrays that the summands read,
     /// accumulating `target += value` for every output.
     fn loop_block(&mut self, count: usize, outputs: &[(TokenStream, NodeId)]) -> TokenStream {
-        let saved_names = self.names.clone();
         let saved_loop = std::mem::take(&mut self.loop_params);
         let roots: Vec<NodeId> = outputs.iter().map(|(_, n)| *n).collect();
+        // Loop-invariant subexpressions are computed once, before the loop.
+        let mut hoisted = Vec::new();
+        let mut memo = HashMap::new();
+        for id in self.dag.topo(&roots) {
+            let op = self.dag.get(id);
+            if matches!(op, Op::Const(_) | Op::Leaf(_))
+                || self.names.contains_key(&id)
+                || reads_loop_element(self.dag, id, &mut memo)
+            {
+                continue;
+            }
+            let e = self.expr(op);
+            let name = self.fresh();
+            hoisted.push(quote!(let #name: Real = #e;));
+            self.names.insert(id, name);
+        }
+        let saved_names = self.names.clone();
         let mut lets = Vec::new();
         for id in self.dag.topo(&roots) {
             let op = self.dag.get(id);
@@ -411,7 +434,7 @@ impl FnEmitter<'_> {
                 continue;
             }
             let e = self.expr(op);
-            let name = format_ident!("t{}", self.names.len());
+            let name = self.fresh();
             lets.push(quote!(let #name: Real = #e;));
             self.names.insert(id, name);
         }
@@ -444,6 +467,7 @@ impl FnEmitter<'_> {
         self.names = saved_names;
         self.loop_params = saved_loop;
         quote! {
+            #(#hoisted)*
             for #pat in #iter {
                 #(#lets)*
                 #(#stores)*
@@ -462,7 +486,7 @@ impl FnEmitter<'_> {
                 continue;
             }
             if let Op::LoopSum(term, count) = op {
-                let name = format_ident!("t{}", self.names.len());
+                let name = self.fresh();
                 self.names.insert(id, name.clone());
                 let block = self.loop_block(count as usize, &[(quote!(#name), term)]);
                 lets.push(quote! {
@@ -472,7 +496,7 @@ impl FnEmitter<'_> {
                 continue;
             }
             let e = self.expr(op);
-            let name = format_ident!("t{}", self.names.len());
+            let name = self.fresh();
             lets.push(quote!(let #name: Real = #e;));
             self.names.insert(id, name);
         }
@@ -485,6 +509,26 @@ impl FnEmitter<'_> {
             .collect();
         quote!(#(#lets)* #(#stores)*)
     }
+}
+
+/// True when the node reads an element selected by the loop index.
+fn reads_loop_element(dag: &Dag, id: NodeId, memo: &mut HashMap<NodeId, bool>) -> bool {
+    if let Some(&r) = memo.get(&id) {
+        return r;
+    }
+    let op = dag.get(id);
+    let r = match op {
+        Op::Leaf(Leaf::Param {
+            elem: Elem::Loop, ..
+        }) => true,
+        Op::Const(_) | Op::Leaf(_) => false,
+        _ => {
+            let (args, n) = op.args();
+            args[..n].iter().any(|&a| reads_loop_element(dag, a, memo))
+        }
+    };
+    memo.insert(id, r);
+    r
 }
 
 fn ident(s: &str) -> Ident {
@@ -626,6 +670,7 @@ pub fn model_tokens_with(model: &Model, real: Real) -> TokenStream {
             names: HashMap::new(),
             used: BTreeSet::new(),
             loop_params: BTreeSet::new(),
+            next: 0,
         };
         let outs: Vec<_> = parts
             .f
@@ -662,6 +707,7 @@ pub fn model_tokens_with(model: &Model, real: Real) -> TokenStream {
             names: HashMap::new(),
             used: BTreeSet::new(),
             loop_params: BTreeSet::new(),
+            next: 0,
         };
         let mut outs: Vec<(TokenStream, NodeId)> = Vec::new();
         for (k, &n) in parts.f.iter().enumerate() {
@@ -781,6 +827,7 @@ pub fn model_tokens_with(model: &Model, real: Real) -> TokenStream {
                 names: HashMap::new(),
                 used: BTreeSet::new(),
                 loop_params: BTreeSet::new(),
+                next: 0,
             };
             let mut outs: Vec<(TokenStream, NodeId)> = c
                 .map
