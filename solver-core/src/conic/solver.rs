@@ -679,20 +679,6 @@ fn run<F: Float, O: ConicObserver<F>>(
                 copy(sol2.get(n..)?, z1);
                 tau_den = kappa / tau - dot(qs, x1) - dot(bh, z1) + xpx / (tau * tau)
                     - (dot(px, x1) + dot(px, x1)) / tau;
-                if !(tau_den > zero) {
-                    // The same quantity from the KKT equations of (x1, z1):
-                    // kappa/tau + ||x1 - x/tau||_P^2 + ||W z1||^2, positive by
-                    // construction; used when cancellation spoils the direct form.
-                    fill(xt, zero);
-                    for (t, (a, b)) in xt.iter_mut().zip(x1.iter().zip(x.iter())) {
-                        *t = *a - *b / tau;
-                    }
-                    fill(dx, zero);
-                    pmul(xt, dx);
-                    cones.mul_w(w, eta, z1.get(p..)?, zt3.get_mut(p..)?, false);
-                    let wz = zt3.get(p..)?;
-                    tau_den = kappa / tau + dot(xt, dx) + dot(wz, wz);
-                }
                 if !(tau_den > zero) || !tau_den.is_finite() {
                     break;
                 }
