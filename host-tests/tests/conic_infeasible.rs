@@ -155,7 +155,6 @@ fn random_primal_infeasible_problems() {
 }
 
 #[test]
-#[ignore = "solver-core: with a cone of size 1, seed 25 ends Solved with s outside K"]
 fn random_primal_infeasible_problems_with_size_one_cones() {
     random_primal_infeasible(|seed| vec![1, 3, 2 + seed as usize % 6]);
 }

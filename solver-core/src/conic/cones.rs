@@ -368,7 +368,22 @@ fn soc_step_length<F: Float>(x: &[F], d: &[F], alpha_max: F) -> F {
     if c == F::ZERO {
         return F::ZERO;
     }
-    let disc = b * b - two * two * a * c;
+    // the first component must stay nonnegative: this is the whole cone for
+    // size one, where the discriminant below is zero up to rounding
+    let (x0, d0) = (
+        x.first().copied().unwrap_or(F::ZERO),
+        d.first().copied().unwrap_or(F::ZERO),
+    );
+    let alpha_max = if d0 < F::ZERO {
+        alpha_max.min(-x0 / d0)
+    } else {
+        alpha_max
+    };
+    let mut disc = b * b - two * two * a * c;
+    if a < F::ZERO {
+        // a < 0 < c makes the discriminant positive; only rounding can say otherwise
+        disc = disc.max(F::ZERO);
+    }
     if (a >= F::ZERO && b >= F::ZERO) || disc < F::ZERO {
         return alpha_max;
     }
