@@ -756,10 +756,18 @@ fn write_report(rows: Vec<Value>) {
 
 /// Runs every crate of `kind` on its parts; panics with all failures.
 fn run_kind(kind: Kind) {
+    run_selected(kind, |_| true);
+}
+
+/// Runs the crates of `kind` that `select` accepts (by crate name).
+fn run_selected(kind: Kind, select: impl Fn(&str) -> bool) {
     if !tools_present() {
         return;
     }
-    let crates: Vec<&Crate> = crates().iter().filter(|c| c.kind == kind).collect();
+    let crates: Vec<&Crate> = crates()
+        .iter()
+        .filter(|c| c.kind == kind && select(&c.name))
+        .collect();
     assert!(
         crates.iter().any(|c| c.committed),
         "no generated crate with the {} solver API under generated/",
@@ -790,9 +798,15 @@ fn firmware_runs_match_the_host_and_are_measured() {
     run_kind(Kind::Conic);
 }
 
+/// The quadrotor gate race, the problem the issue names, in every CI run.
 #[test]
-#[ignore = "model crates do not build for 32-bit targets: the SCvx emitter (codegen/src/scvx/mod.rs, \
-            usize literals) writes NO_PARENT as 18446744073709551615"]
+fn quadrotor_race_firmware_run_matches_the_host() {
+    run_selected(Kind::Scvx, |name| name == "quadrotor_racing");
+}
+
+/// Every model crate (about ten minutes on two cores; run with `--ignored`).
+#[test]
+#[ignore = "long: every model crate under QEMU, about 10 minutes"]
 fn scvx_firmware_runs_match_the_host_and_are_measured() {
     run_kind(Kind::Scvx);
 }
