@@ -167,3 +167,37 @@ pub fn box_violation(
     }
     worst
 }
+
+/// Runs `f` on a thread with a stack large enough for a generated `Solver`
+/// (its storage is one struct, about a megabyte for the race).
+pub fn big_stack<T: Send + 'static>(f: impl FnOnce() -> T + Send + 'static) -> T {
+    std::thread::Builder::new()
+        .stack_size(64 << 20)
+        .spawn(f)
+        .expect("spawn the solver thread")
+        .join()
+        .expect("the solver thread panicked")
+}
+
+/// An SCvx observer that prints one line per iteration to standard error
+/// (shown by `cargo test -- --nocapture`) and keeps the records.
+#[derive(Default)]
+pub struct IterationLog(pub Vec<solver_core::scvx::IterationRecord<f64>>);
+
+impl solver_core::scvx::Observer<f64> for IterationLog {
+    fn on_iteration(&mut self, r: &solver_core::scvx::IterationRecord<f64>) {
+        eprintln!(
+            "{:3} tf {:9.5} step {:9.2e} vc {:9.2e} defect {:9.2e} w {:6.3} rho {:6.3} {:?} {}",
+            r.iteration,
+            r.final_time,
+            r.step,
+            r.virtual_control,
+            r.defect,
+            r.weight,
+            r.ratio,
+            r.conic_status,
+            r.conic_iterations
+        );
+        self.0.push(*r);
+    }
+}

@@ -1,33 +1,7 @@
 //! The generated SCvx solver of the brachistochrone against the cycloid.
 
-use solver_core::scvx::{Hold, IterationRecord, Observer, Status};
-
-fn big_stack<T: Send + 'static>(f: impl FnOnce() -> T + Send + 'static) -> T {
-    std::thread::Builder::new()
-        .stack_size(64 << 20)
-        .spawn(f)
-        .unwrap()
-        .join()
-        .unwrap()
-}
-
-struct Print;
-impl Observer<f64> for Print {
-    fn on_iteration(&mut self, r: &IterationRecord<f64>) {
-        eprintln!(
-            "{:3} tf {:.7} step {:9.2e} vc {:9.2e} defect {:9.2e} w {:.3} rho {:.3} {:?} {}",
-            r.iteration,
-            r.final_time,
-            r.step,
-            r.virtual_control,
-            r.defect,
-            r.weight,
-            r.ratio,
-            r.conic_status,
-            r.conic_iterations
-        );
-    }
-}
+use host_tests::scvx_check::{IterationLog, big_stack};
+use solver_core::scvx::{Hold, Status};
 
 /// Minimum descent time from (0, 0) to a point `dx` across and `dy` below
 /// under gravity `g`: the cycloid `x = a (t - sin t)`, `y = a (1 - cos t)`
@@ -67,7 +41,7 @@ macro_rules! solve_with {
             let mut s = Box::new($krate::solver::Solver::new());
             s.settings.hold = $hold;
             s.settings.trust_region_weight = WEIGHT;
-            let sum = s.solve(&mut Print);
+            let sum = s.solve(&mut IterationLog::default());
             eprintln!("{} {:?}: {sum:?}", stringify!($krate), $hold);
             (sum.status, sum.final_time, sum.iterations)
         })

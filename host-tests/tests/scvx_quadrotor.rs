@@ -2,41 +2,12 @@
 //! published time, the propagated trajectory, warm start, runtime
 //! parameters and invalid input.
 
-use host_tests::scvx_check::{Propagation, Trajectory, box_violation, propagate_with_ctcs};
+use host_tests::scvx_check::{
+    IterationLog, Propagation, Trajectory, big_stack, box_violation, propagate_with_ctcs,
+};
 use quadrotor_racing::model::{self, NODES, NU, NX};
 use quadrotor_racing::solver::{self, Eval, Solver};
-use solver_core::scvx::{self, Buffers, Hold, IterationRecord, NoObserver, Observer, Status};
-
-/// Runs `f` on a thread with a stack large enough for a `Solver`.
-fn big_stack<T: Send + 'static>(f: impl FnOnce() -> T + Send + 'static) -> T {
-    std::thread::Builder::new()
-        .stack_size(64 << 20)
-        .spawn(f)
-        .unwrap()
-        .join()
-        .unwrap()
-}
-
-#[derive(Default)]
-struct Table(Vec<IterationRecord<f64>>);
-
-impl Observer<f64> for Table {
-    fn on_iteration(&mut self, r: &IterationRecord<f64>) {
-        eprintln!(
-            "{:3} tf {:9.5} step {:9.2e} vc {:9.2e} defect {:9.2e} w {:6.3} rho {:6.3} {:?} {}",
-            r.iteration,
-            r.final_time,
-            r.step,
-            r.virtual_control,
-            r.defect,
-            r.weight,
-            r.ratio,
-            r.conic_status,
-            r.conic_iterations
-        );
-        self.0.push(*r);
-    }
-}
+use solver_core::scvx::{self, Buffers, Hold, NoObserver, Status};
 
 const PUBLISHED_TF: f64 = 23.5961;
 
@@ -71,7 +42,7 @@ fn check(s: &Solver) -> Propagation {
 fn race_converges_to_the_published_time_and_holds_between_nodes() {
     big_stack(|| {
         let mut s = Box::new(Solver::new());
-        let mut t = Table::default();
+        let mut t = IterationLog::default();
         let sum = s.solve(&mut t);
         eprintln!("{sum:?}");
         assert_eq!(sum.status, Status::Converged);
@@ -133,7 +104,7 @@ fn moving_a_gate_and_resolving_passes_the_moved_gate() {
         assert_eq!(s.solve(&mut NoObserver).status, Status::Converged);
         // move gate 4 (node 10) by 5 m in y and re-solve from the old solution
         s.params.gates[4][1] += 5.0;
-        let sum = s.solve(&mut Table::default());
+        let sum = s.solve(&mut IterationLog::default());
         eprintln!("{sum:?}");
         assert_eq!(sum.status, Status::Converged);
         let x = s.state(10).unwrap();
