@@ -106,8 +106,8 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
         }
     }
 
-    /// Writes `-W'W` into the conic block (`scale` multiplies it; 1 in the
-    /// iterations, used with an identity scaling for the initial point).
+    /// Writes `-W'W` (the Nesterov-Todd scaling of the current iterate) into
+    /// the conic block.
     pub fn update_cones(&mut self, cones: &Cones<'_>, w: &[F], eta: &[F]) {
         let base = self.pat.dims.n + self.pat.dims.p;
         let eps = self.eps;
@@ -136,7 +136,7 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
     }
 
     /// Sets the conic block to `-I` (initial point).
-    pub fn identity_cones(&mut self, cones: &Cones<'_>) {
+    pub fn identity_cones(&mut self) {
         let base = self.pat.dims.n + self.pat.dims.p;
         let eps = self.eps;
         for i in 0..self.pat.dims.m {
@@ -147,7 +147,6 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
                 *v = F::ZERO;
             }
         }
-        let _ = cones;
     }
 
     /// Factors; `None` on a non-finite pivot.

@@ -482,7 +482,7 @@ fn run<F: Float, O: ConicObserver<F>>(
         st.static_regularization_constant,
         st.static_regularization_proportional,
     );
-    kkt.identity_cones(&cones);
+    kkt.identity_cones();
     kkt.factor(
         st.dynamic_regularization_eps,
         st.dynamic_regularization_delta,
