@@ -6,4 +6,5 @@ pub mod compare;
 pub mod conic_checks;
 pub mod families;
 pub mod interp_dual;
+pub mod registry;
 pub mod scvx_check;
