@@ -42,8 +42,8 @@ macro_rules! for_each_problem {
         $m!("obstacle_avoidance", obstacle_avoidance $(, $arg)*);
         $m!("obstacle_field", obstacle_field $(, $arg)*);
         $m!("planar_arm", planar_arm $(, $arg)*);
-        $m!("powered_descent", powered_descent $(, $arg)*);
         $m!("quadrotor_racing", quadrotor_racing $(, $arg)*);
+        $m!("rocket_descent", rocket_descent $(, $arg)*);
     };
 }
 
@@ -58,8 +58,8 @@ pub const PROBLEM_NAMES: &[&str] = &[
     "obstacle_avoidance",
     "obstacle_field",
     "planar_arm",
-    "powered_descent",
     "quadrotor_racing",
+    "rocket_descent",
 ];
 
 /// The workspace root (the parent of `host-tests`).
