@@ -182,6 +182,32 @@ pub trait Observer<F> {
     fn on_phase(&mut self, phase: Phase) {
         let _ = phase;
     }
+    /// Called after each solved subproblem, before the reference is
+    /// updated (host-side verification reads the linearization here).
+    fn on_subproblem(&mut self, record: &SubproblemRecord<'_, F>) {
+        let _ = record;
+    }
+}
+
+/// What one subproblem was built from and what it returned.
+#[derive(Clone, Copy, Debug)]
+pub struct SubproblemRecord<'a, F> {
+    /// Iteration, from 1.
+    pub iteration: usize,
+    /// Trust-region weight used.
+    pub weight: F,
+    /// Reference states, node-major.
+    pub x: &'a [F],
+    /// Reference controls, node-major.
+    pub u: &'a [F],
+    /// Reference dilations.
+    pub s: &'a [F],
+    /// Interval results `[x | Phi | Bm | Bp | S]` of
+    /// [`crate::discretize::integrate`], interval after interval.
+    pub discretization: &'a [F],
+    /// Primal solution of the subproblem in the scaled columns of the
+    /// [`Layout`].
+    pub solution: &'a [F],
 }
 
 /// An observer that ignores everything.

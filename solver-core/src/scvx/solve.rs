@@ -895,6 +895,15 @@ pub fn solve<F: Float, M: Model<F>, O: Observer<F>>(
             status = Status::SubproblemFailure(info.status);
             break;
         }
+        observer.on_subproblem(&super::SubproblemRecord {
+            iteration: it,
+            weight,
+            x,
+            u,
+            s,
+            discretization: p.disc,
+            solution: p.ox,
+        });
         // update the reference and measure the step
         let ox = &*p.ox;
         let mut step = F::ZERO;
