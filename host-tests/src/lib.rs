@@ -2,9 +2,12 @@
 //! problem families, and helpers shared by the test suites and benchmarks.
 
 pub mod clarabel_ref;
+pub mod campaign;
 pub mod compare;
 pub mod conic_checks;
 pub mod families;
 pub mod interp_dual;
+pub mod plots;
 pub mod registry;
 pub mod scvx_check;
+pub mod tool;

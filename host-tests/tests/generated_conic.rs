@@ -89,7 +89,7 @@ fn regeneration_is_byte_identical() {
             assert!(
                 fresh == committed,
                 "{}: {} differs from a fresh generation; regenerate with \
-                 `cargo run -p codegen --bin trajgen -- socp regenerate`",
+                 `cargo run -p host-tests --bin trajgen -- socp regenerate`",
                 c.name,
                 f.path.display()
             );

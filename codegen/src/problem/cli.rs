@@ -148,7 +148,8 @@ pub fn summary(model: &super::lower::Model) -> String {
     s
 }
 
-fn skeleton(name: &str) -> String {
+/// A new problem file named `name`: a double integrator to scaffold from.
+pub fn skeleton(name: &str) -> String {
     format!(
         "problem {name};
 

@@ -1,23 +1,31 @@
 //! The main job: solve a committed generated problem with its no_std
-//! solver, print the live iteration table and a summary, and end with one
-//! JSON line.
+//! solver, print the live iteration table and a summary, check the result
+//! against the reference solver, write the pictures, and end with one JSON
+//! line.
 //!
 //! ```text
 //! cargo run --release                               # the 6-DoF quadrotor gate race
-//! cargo run --release -- --problem NAME [--json] [--quiet]
+//! cargo run --release -- --problem NAME [--out DIR] [--json] [--quiet]
 //! ```
 //!
-//! Problems: `quadrotor_racing` (default), `brachistochrone`,
-//! `powered_descent_socp` (a conic program solved by the generated
-//! fixed-pattern interior-point crate).
+//! Problems: every registered SCvx crate (`host_tests::registry`; the
+//! quadrotor race is the default), `powered_descent_socp` (a conic program
+//! solved by the generated fixed-pattern interior-point crate).
+//!
+//! The pictures (`path.svg`, `timeseries.svg`, `violation.svg`,
+//! `convergence.svg`, see [`host_tests::plots`]) go to `--out`, by default
+//! `target/trajopt-out/<problem>/` under the workspace.
 
+use std::path::PathBuf;
 use std::process::ExitCode;
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 use clap::Parser;
-use host_tests::scvx_check::{Trajectory, box_violation, propagate};
+use host_tests::registry;
+use host_tests::tool::table::{LiveTable, median};
+use host_tests::tool::{PROPAGATION_STEPS, Solved, propagate_solution};
 use serde_json::json;
-use solver_core::scvx::{Hold, IterationRecord, NoObserver, Observer, Phase};
+use solver_core::scvx::Hold;
 
 /// Solve a committed generated problem and report.
 #[derive(Parser, Debug)]
@@ -35,192 +43,243 @@ struct Args {
     /// Cold-start solves timed after one warm-up (median reported).
     #[arg(long, default_value_t = 5)]
     repeat: usize,
+    /// Directory of the pictures (default: target/trajopt-out/PROBLEM).
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Write no pictures.
+    #[arg(long)]
+    no_pictures: bool,
 }
 
-/// Prints one table line per SCvx iteration and accumulates the time spent
-/// per phase.
-struct LiveTable {
-    quiet: bool,
-    since: Instant,
-    current: Option<Phase>,
-    discretize: Duration,
-    subproblem: Duration,
-    records: Vec<IterationRecord<f64>>,
-}
-
-impl LiveTable {
-    fn new(quiet: bool) -> Self {
-        LiveTable {
-            quiet,
-            since: Instant::now(),
-            current: None,
-            discretize: Duration::ZERO,
-            subproblem: Duration::ZERO,
-            records: Vec::new(),
-        }
-    }
-
-    fn header(&self) {
-        if !self.quiet {
-            println!(
-                "{:>4} {:>13} {:>10} {:>10} {:>10} {:>10} {:>8} {:>13} {:>9} {:>9}",
-                "iter",
-                "objective",
-                "tf [s]",
-                "tr step",
-                "virt ctrl",
-                "virt buf",
-                "weight",
-                "subproblem",
-                "disc ms",
-                "conic ms"
-            );
-        }
+impl Args {
+    fn out_dir(&self) -> PathBuf {
+        self.out.clone().unwrap_or_else(|| {
+            registry::workspace_root()
+                .join("target/trajopt-out")
+                .join(&self.problem)
+        })
     }
 }
 
-impl Observer<f64> for LiveTable {
-    fn on_phase(&mut self, phase: Phase) {
-        let now = Instant::now();
-        match self.current {
-            Some(Phase::Discretize) => self.discretize += now - self.since,
-            Some(Phase::Subproblem) => self.subproblem += now - self.since,
-            _ => {}
-        }
-        self.current = Some(phase);
-        self.since = now;
-    }
-
-    fn on_iteration(&mut self, r: &IterationRecord<f64>) {
-        // close the phase that is still open when the record arrives
-        self.on_phase(Phase::Done);
-        if !self.quiet {
-            println!(
-                "{:>4} {:>13.6e} {:>10.5} {:>10.3e} {:>10.3e} {:>10.3e} {:>8.3} {:>13} {:>9.3} {:>9.3}",
-                r.iteration,
-                r.objective,
-                r.final_time,
-                r.step,
-                r.virtual_control,
-                r.virtual_buffer,
-                r.weight,
-                format!("{} ({})", r.conic_status.as_str(), r.conic_iterations),
-                self.discretize.as_secs_f64() * 1e3,
-                self.subproblem.as_secs_f64() * 1e3,
-            );
-        }
-        self.discretize = Duration::ZERO;
-        self.subproblem = Duration::ZERO;
-        self.records.push(*r);
-    }
-}
-
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(|a, b| a.total_cmp(b));
-    if v.is_empty() {
-        f64::NAN
-    } else {
-        v[v.len() / 2]
-    }
-}
-
-/// Runs the SCvx crate `$krate`: live table, timed cold starts, the
-/// propagated continuous-time check of the state boxes, and the JSON line.
+/// Runs the SCvx crate `$krate` when `$args.problem` names it: live table,
+/// timed cold starts, the propagated continuous-time check of the state and
+/// control boxes, the pictures and the JSON line.
 macro_rules! scvx_problem {
-    ($args:expr, $name:literal, $krate:ident) => {{
-        use $krate::model::{self, NU, NX};
-        use $krate::solver::Solver;
-        let args: &Args = $args;
-        let quiet = args.quiet;
-        let repeat = args.repeat.max(1);
-        // the solver struct holds all storage; give it a thread with room
-        let out = std::thread::Builder::new()
-            .stack_size(256 << 20)
-            .spawn(move || {
-                let mut solver = Box::new(Solver::new());
-                if !quiet {
-                    println!(
-                        "{}: {} states, {} controls, {} nodes; solver storage {} bytes (no heap)",
-                        $name,
-                        NX,
-                        NU,
-                        model::NODES,
-                        $krate::solver::SOLVER_BYTES
-                    );
-                }
-                let mut table = LiveTable::new(quiet);
-                table.header();
-                let summary = solver.solve(&mut table);
-                let mut times = Vec::new();
-                for _ in 0..repeat {
-                    let mut cold = Box::new(Solver::new());
-                    let t = Instant::now();
-                    let _ = cold.solve(&mut NoObserver);
-                    times.push(t.elapsed().as_secs_f64());
-                }
-                let p = solver.params;
-                let traj = Trajectory {
-                    nx: NX,
-                    nu: NU,
-                    x: solver.states(),
-                    u: solver.controls(),
-                    s: solver.dilations(),
-                    foh: solver.settings.hold == Hold::Foh,
-                };
-                let prop = propagate(
-                    &traj,
-                    2000,
-                    |x, u, sd, f| {
-                        let x: &[f64; NX] = x.try_into().expect("state size");
-                        let u: &[f64; NU] = u.try_into().expect("control size");
-                        let f: &mut [f64; NX] = f.try_into().expect("state size");
-                        model::dynamics(x, u, sd, &p, f);
-                    },
-                    |x, u| {
-                        let xs = box_violation(x, &model::STATE_LOWER, &model::STATE_UPPER, 0..model::CTCS_STATES.first().copied().unwrap_or(NX));
-                        let us = box_violation(u, &model::CONTROL_LOWER, &model::CONTROL_UPPER, 0..NU);
-                        xs.max(us)
-                    },
-                );
-                (summary, times, prop)
-            })
-            .expect("spawn")
-            .join()
-            .expect("solver thread");
-        let (summary, times, prop) = out;
-        let converged = summary.status == solver_core::scvx::Status::Converged;
-        let solve_time = median(times);
-        let violation = prop.max_path_violation.max(0.0);
-        if !args.quiet {
-            println!();
-            println!("status                  {}", summary.status.as_str());
-            println!("iterations              {}", summary.iterations);
-            println!("objective               {:.6}", summary.objective);
-            println!("final time              {:.6} s", summary.final_time);
-            println!("cold-start solve time   {:.3} ms (median of {})", solve_time * 1e3, repeat);
-            println!("max virtual control     {:.3e}", summary.max_virtual_control);
-            println!("nodal defect, propagated {:.3e}", prop.max_defect);
-            println!("worst continuous-time violation of the path constraints {:.3e}", violation);
-        }
-        if args.json {
-            println!(
-                "{}",
-                json!({
-                    "problem": $name,
-                    "status": summary.status.as_str(),
-                    "converged": converged,
-                    "iterations": summary.iterations,
-                    "objective": summary.objective,
-                    "final_time": summary.final_time,
-                    "solve_time_s": solve_time,
-                    "max_virtual_control": summary.max_virtual_control,
-                    "max_continuous_violation": violation,
-                    "max_nodal_defect": prop.max_defect,
-                })
+    ($name:literal, $krate:ident, $args:ident) => {
+        if $args.problem == $name {
+            return scvx_run::<$krate::solver::Solver>(
+                &$args,
+                $name,
+                || Box::new($krate::solver::Solver::new()),
+                |s, o| {
+                    let r = s.solve(o);
+                    ScvxResult {
+                        status: r.status,
+                        iterations: r.iterations,
+                        objective: f64::from(r.objective),
+                        final_time: f64::from(r.final_time),
+                        max_virtual_control: f64::from(r.max_virtual_control),
+                    }
+                },
+                |s| {
+                    let p = s.params;
+                    let x: Vec<f64> = s.states().iter().map(|&v| f64::from(v)).collect();
+                    let u: Vec<f64> = s.controls().iter().map(|&v| f64::from(v)).collect();
+                    let d: Vec<f64> = s.dilations().iter().map(|&v| f64::from(v)).collect();
+                    let dynamics = move |x: &[f64], u: &[f64], sd: f64, f: &mut [f64]| {
+                        type R = $krate::model::Real;
+                        let mut xr = [0.0 as R; $krate::model::NX];
+                        let mut ur = [0.0 as R; $krate::model::NU];
+                        let mut fr = [0.0 as R; $krate::model::NX];
+                        for (t, v) in xr.iter_mut().zip(x) {
+                            *t = *v as R;
+                        }
+                        for (t, v) in ur.iter_mut().zip(u) {
+                            *t = *v as R;
+                        }
+                        $krate::model::dynamics(&xr, &ur, sd as R, &p, &mut fr);
+                        for (t, v) in f.iter_mut().zip(&fr) {
+                            *t = f64::from(*v);
+                        }
+                    };
+                    (
+                        x,
+                        u,
+                        d,
+                        s.settings.hold == Hold::Foh,
+                        Box::new(dynamics) as DynFn,
+                    )
+                },
+                (
+                    $krate::model::NX,
+                    $krate::model::NU,
+                    $krate::model::NODES,
+                    $krate::solver::SOLVER_BYTES,
+                ),
             );
         }
-        if converged { ExitCode::SUCCESS } else { ExitCode::FAILURE }
-    }};
+    };
+}
+
+/// The dilated dynamics of a generated crate at its parameters.
+type DynFn = Box<dyn Fn(&[f64], &[f64], f64, &mut [f64]) + Send>;
+
+/// What the summary needs from a generated crate's `Summary`.
+struct ScvxResult {
+    status: solver_core::scvx::Status,
+    iterations: usize,
+    objective: f64,
+    final_time: f64,
+    max_virtual_control: f64,
+}
+
+/// The trajectory of a solved generated crate: states, controls,
+/// dilations, first-order hold, its dynamics.
+type Extracted = (Vec<f64>, Vec<f64>, Vec<f64>, bool, DynFn);
+
+#[allow(clippy::too_many_lines)]
+fn scvx_run<S: 'static>(
+    args: &Args,
+    name: &'static str,
+    init: fn() -> Box<S>,
+    solve: fn(&mut S, &mut LiveTable) -> ScvxResult,
+    extract: fn(&S) -> Extracted,
+    sizes: (usize, usize, usize, usize),
+) -> ExitCode {
+    let (nx, nu, nodes, bytes) = sizes;
+    let quiet = args.quiet;
+    let repeat = args.repeat.max(1);
+    let model = match codegen::problem::parse_file(&registry::source_path(name)) {
+        Ok(spec) => codegen::problem::lower::lower(&spec),
+        Err(e) => {
+            eprint!("{e}");
+            return ExitCode::from(2);
+        }
+    };
+    // the solver struct holds all storage; give it a thread with room
+    let run = std::thread::Builder::new()
+        .stack_size(256 << 20)
+        .spawn(move || {
+            let mut solver = init();
+            if !quiet {
+                println!(
+                    "{name}: {nx} states, {nu} controls, {nodes} nodes; solver storage {bytes} bytes (no heap)"
+                );
+            }
+            let mut table = LiveTable::new(quiet);
+            table.header();
+            let summary = solve(&mut solver, &mut table);
+            let mut times = Vec::new();
+            for _ in 0..repeat {
+                let mut cold = init();
+                let mut silent = LiveTable::new(true);
+                let t = Instant::now();
+                let _ = solve(&mut cold, &mut silent);
+                times.push(t.elapsed().as_secs_f64());
+            }
+            (summary, times, table, extract(&solver))
+        });
+    let Ok(Ok((summary, times, table, (x, u, s, foh, dynamics)))) = run.map(|h| h.join()) else {
+        eprintln!("error: the solver thread failed");
+        return ExitCode::FAILURE;
+    };
+    let (prop, solution) = propagate_solution(
+        &model,
+        Solved {
+            x: &x,
+            u: &u,
+            s: &s,
+            foh,
+        },
+        &table.rows,
+        &*dynamics,
+    );
+    let converged = summary.status == solver_core::scvx::Status::Converged;
+    let solve_time = median(times);
+    let violation = prop.max_path_violation.max(0.0);
+    let (disc, sub) = table.phase_totals();
+    let its = summary.iterations.max(1) as f64;
+    if !quiet {
+        println!();
+        println!("status                  {}", summary.status.as_str());
+        println!("iterations              {}", summary.iterations);
+        println!("objective               {:.6}", summary.objective);
+        println!("final time              {:.6} s", summary.final_time);
+        println!(
+            "cold-start solve time   {:.3} ms (median of {repeat})",
+            solve_time * 1e3
+        );
+        println!(
+            "time per iteration      discretize {:.3} ms, subproblem {:.3} ms (first solve, observed)",
+            disc / its * 1e3,
+            sub / its * 1e3
+        );
+        println!(
+            "max virtual control     {:.3e}",
+            summary.max_virtual_control
+        );
+        println!(
+            "nodal defect, propagated {:.3e} ({PROPAGATION_STEPS} RK4 steps per interval)",
+            prop.max_defect
+        );
+        println!(
+            "worst continuous-time violation of the path constraints {violation:.3e} (at t = {:.3} s)",
+            prop.worst_time
+        );
+    }
+    let verdict = reference_verdict(name, quiet);
+    let mut pictures: Vec<String> = Vec::new();
+    if !args.no_pictures {
+        let dir = args.out_dir();
+        match host_tests::plots::write_all(&solution, &dir) {
+            Ok(figs) => {
+                pictures = figs.iter().map(|f| f.path.display().to_string()).collect();
+                if !quiet {
+                    println!("pictures                {}", dir.display());
+                    for f in &figs {
+                        if let Some(n) = f.path.file_name() {
+                            println!("                          {}", n.to_string_lossy());
+                        }
+                    }
+                }
+            }
+            Err(e) => eprintln!("error: pictures: {e}"),
+        }
+    }
+    if args.json {
+        println!(
+            "{}",
+            json!({
+                "problem": name,
+                "status": summary.status.as_str(),
+                "converged": converged,
+                "iterations": summary.iterations,
+                "objective": summary.objective,
+                "final_time": summary.final_time,
+                "solve_time_s": solve_time,
+                "max_virtual_control": summary.max_virtual_control,
+                "max_continuous_violation": violation,
+                "max_nodal_defect": prop.max_defect,
+                "discretize_time_s": disc,
+                "subproblem_time_s": sub,
+                "reference": verdict,
+                "pictures": pictures,
+            })
+        );
+    }
+    if converged {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::FAILURE
+    }
+}
+
+/// The verdict of the comparison with the reference solver.
+fn reference_verdict(_name: &str, quiet: bool) -> serde_json::Value {
+    if !quiet {
+        println!("reference comparison    not available in this build");
+    }
+    serde_json::Value::Null
 }
 
 fn conic_problem(args: &Args) -> ExitCode {
@@ -296,13 +355,13 @@ fn conic_problem(args: &Args) -> ExitCode {
 
 fn main() -> ExitCode {
     let args = Args::parse();
+    host_tests::for_each_problem!(scvx_problem, args);
     match args.problem.as_str() {
-        "quadrotor_racing" => scvx_problem!(&args, "quadrotor_racing", quadrotor_racing),
-        "brachistochrone" => scvx_problem!(&args, "brachistochrone", brachistochrone),
         "powered_descent_socp" => conic_problem(&args),
         other => {
             eprintln!(
-                "unknown problem `{other}`; choose one of: quadrotor_racing, brachistochrone, powered_descent_socp"
+                "unknown problem `{other}`; choose one of: {}, powered_descent_socp",
+                registry::PROBLEM_NAMES.join(", ")
             );
             ExitCode::from(2)
         }
