@@ -7,6 +7,7 @@ pub mod compare;
 pub mod conic_checks;
 pub mod families;
 pub mod interp_dual;
+pub mod mpc;
 pub mod plots;
 pub mod registry;
 pub mod scvx_check;

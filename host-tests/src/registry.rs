@@ -41,6 +41,8 @@ macro_rules! for_each_problem {
         $m!("dubins_car", dubins_car $(, $arg)*);
         $m!("obstacle_avoidance", obstacle_avoidance $(, $arg)*);
         $m!("obstacle_field", obstacle_field $(, $arg)*);
+        $m!("obstacle_field_10", obstacle_field_10 $(, $arg)*);
+        $m!("obstacle_field_100", obstacle_field_100 $(, $arg)*);
         $m!("planar_arm", planar_arm $(, $arg)*);
         $m!("quadrotor_racing", quadrotor_racing $(, $arg)*);
         $m!("rocket_descent", rocket_descent $(, $arg)*);
@@ -57,6 +59,8 @@ pub const PROBLEM_NAMES: &[&str] = &[
     "dubins_car",
     "obstacle_avoidance",
     "obstacle_field",
+    "obstacle_field_10",
+    "obstacle_field_100",
     "planar_arm",
     "quadrotor_racing",
     "rocket_descent",

@@ -10,7 +10,8 @@
 //!
 //! Problems: every registered SCvx crate (`host_tests::registry`; the
 //! quadrotor race is the default), `powered_descent_socp` (a conic program
-//! solved by the generated fixed-pattern interior-point crate).
+//! solved by the generated fixed-pattern interior-point crate) and
+//! `linear_mpc` (closed-loop MPC on the generated conic crate).
 //!
 //! The pictures (`path.svg`, `timeseries.svg`, `violation.svg`,
 //! `convergence.svg`, see [`host_tests::plots`]) go to `--out`, by default
@@ -358,9 +359,20 @@ fn main() -> ExitCode {
     host_tests::for_each_problem!(scvx_problem, args);
     match args.problem.as_str() {
         "powered_descent_socp" => conic_problem(&args),
+        "linear_mpc" => {
+            let (report, ok) = host_tests::mpc::report::demo(args.repeat, args.quiet);
+            if args.json {
+                println!("{report}");
+            }
+            if ok {
+                ExitCode::SUCCESS
+            } else {
+                ExitCode::FAILURE
+            }
+        }
         other => {
             eprintln!(
-                "unknown problem `{other}`; choose one of: {}, powered_descent_socp",
+                "unknown problem `{other}`; choose one of: {}, powered_descent_socp, linear_mpc",
                 registry::PROBLEM_NAMES.join(", ")
             );
             ExitCode::from(2)
