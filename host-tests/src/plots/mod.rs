@@ -307,6 +307,7 @@ fn series_panel(
     t: &[f64],
     series: &[(String, Vec<f64>)],
     bounds: &[f64],
+    bound_label: &str,
 ) -> Result<usize, String> {
     let t_span = span(t.iter().copied());
     let y_span = span(
@@ -349,13 +350,14 @@ fn series_panel(
             ))
             .map_err(err)?;
         if i == 0 {
-            s.label("bounds")
+            s.label(bound_label)
                 .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], BOUND));
         }
         lines += 1;
     }
     chart
         .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK)
         .draw()
@@ -402,7 +404,7 @@ pub fn timeseries_picture(sol: &Solution, file: &Path) -> Result<Figure, String>
     let areas = root.split_evenly((rows, 1));
     let mut lines = 0;
     for (area, (title, series, bounds)) in areas.iter().zip(&panels) {
-        lines += series_panel(area, title, &t, series, bounds)?;
+        lines += series_panel(area, title, &t, series, bounds, "bounds")?;
     }
     root.present().map_err(err)?;
     Ok(Figure {
@@ -426,7 +428,14 @@ pub fn violation_picture(sol: &Solution, file: &Path) -> Result<Figure, String> 
         "{}: path constraints along the propagated trajectory (worst {:.3e}, positive = violated)",
         sol.name, worst
     );
-    let lines = series_panel(&root, &title, &t, &[("max violation".into(), v)], &[0.0])?;
+    let lines = series_panel(
+        &root,
+        &title,
+        &t,
+        &[("worst violation".into(), v)],
+        &[0.0],
+        "satisfied below 0",
+    )?;
     root.present().map_err(err)?;
     Ok(Figure {
         path: file.to_path_buf(),
@@ -471,12 +480,15 @@ pub fn convergence_picture(sol: &Solution, file: &Path) -> Result<Figure, String
     let mut chart = ChartBuilder::on(&left)
         .margin(12)
         .x_label_area_size(32)
-        .y_label_area_size(60)
+        .y_label_area_size(70)
         .build_cartesian_2d(0.5..n + 0.5, (lo..hi).log_scale())
         .map_err(err)?;
     chart
         .configure_mesh()
         .x_desc("iteration")
+        .y_desc("log scale, zero drawn at 1e-16")
+        .y_label_formatter(&|v| format!("{v:.0e}"))
+        .x_label_formatter(&|v| format!("{v:.0}"))
         .light_line_style(WHITE)
         .draw()
         .map_err(err)?;
@@ -519,6 +531,7 @@ pub fn convergence_picture(sol: &Solution, file: &Path) -> Result<Figure, String
     chart
         .configure_mesh()
         .x_desc("iteration")
+        .x_label_formatter(&|v| format!("{v:.0}"))
         .light_line_style(WHITE)
         .draw()
         .map_err(err)?;

@@ -110,6 +110,22 @@ impl Observer<f64> for LiveTable {
     }
 }
 
+/// An observer behind a trait object, so that one function can drive a
+/// generic `solve` with different observers.
+pub struct DynObserver<'a>(pub &'a mut dyn Observer<f64>);
+
+impl Observer<f64> for DynObserver<'_> {
+    fn on_iteration(&mut self, record: &IterationRecord<f64>) {
+        self.0.on_iteration(record);
+    }
+    fn on_phase(&mut self, phase: Phase) {
+        self.0.on_phase(phase);
+    }
+    fn on_subproblem(&mut self, data: &solver_core::scvx::SubproblemRecord<'_, f64>) {
+        self.0.on_subproblem(data);
+    }
+}
+
 /// Median of a sample (NaN when empty).
 pub fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(|a, b| a.total_cmp(b));
