@@ -43,8 +43,8 @@ fn macro_and_file_emit_identical_model_code() {
         "quadrotor_racing",
         "brachistochrone",
         "dubins_car",
-        "rocket_descent",
-        "planar_arm",
+        "powered_descent",
+        "three_link_arm",
         "obstacle_field",
     ] {
         let path = problem_path(name);

@@ -102,7 +102,7 @@ fn main() {
             let (brach, _) = measure!("brachistochrone", brachistochrone, |s| {
                 s.settings.trust_region_weight = 1e-3;
             });
-            let (rocket, _) = measure!("rocket_descent", rocket_descent, |s| {
+            let (rocket, _) = measure!("powered_descent", powered_descent, |s| {
                 s.settings.tol_defect = 1.0;
             });
             let (avoid, _) = measure!("obstacle_avoidance", obstacle_avoidance, |s| {

@@ -43,9 +43,9 @@ macro_rules! for_each_problem {
         $m!("obstacle_field", obstacle_field $(, $arg)*);
         $m!("obstacle_field_10", obstacle_field_10 $(, $arg)*);
         $m!("obstacle_field_100", obstacle_field_100 $(, $arg)*);
-        $m!("planar_arm", planar_arm $(, $arg)*);
+        $m!("powered_descent", powered_descent $(, $arg)*);
         $m!("quadrotor_racing", quadrotor_racing $(, $arg)*);
-        $m!("rocket_descent", rocket_descent $(, $arg)*);
+        $m!("three_link_arm", three_link_arm $(, $arg)*);
     };
 }
 
@@ -61,9 +61,9 @@ pub const PROBLEM_NAMES: &[&str] = &[
     "obstacle_field",
     "obstacle_field_10",
     "obstacle_field_100",
-    "planar_arm",
+    "powered_descent",
     "quadrotor_racing",
-    "rocket_descent",
+    "three_link_arm",
 ];
 
 /// The workspace root (the parent of `host-tests`).

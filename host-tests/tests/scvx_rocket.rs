@@ -4,8 +4,8 @@
 //! propagation.
 
 use host_tests::scvx_check::{Trajectory, propagate_with_ctcs};
-use rocket_descent::model::{self, NU, NX};
-use rocket_descent::solver::Solver;
+use powered_descent::model::{self, NU, NX};
+use powered_descent::solver::Solver;
 use solver_core::scvx::{NoObserver, Status};
 
 #[test]

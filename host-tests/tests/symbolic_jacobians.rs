@@ -168,8 +168,8 @@ model_test!(
 );
 model_test!(
     rocket_dynamics_jacobians,
-    rocket_descent,
-    "rocket_descent",
+    powered_descent,
+    "powered_descent",
     seed = 0x2545f4914f6cdd1d
 );
 model_test!(
@@ -185,9 +185,9 @@ model_test!(
     seed = 0xda3e39cb94b95bdb
 );
 model_test!(
-    planar_arm_dynamics_jacobians,
-    planar_arm,
-    "planar_arm",
+    three_link_arm_dynamics_jacobians,
+    three_link_arm,
+    "three_link_arm",
     seed = 0x5851f42d4c957f2d
 );
 
@@ -294,8 +294,8 @@ constraint_test!(
 );
 constraint_test!(
     arm_reach_constraint,
-    planar_arm,
-    "planar_arm",
+    three_link_arm,
+    "three_link_arm",
     "reach",
     constraint_reach,
     constraint_reach_jacobian,
@@ -306,21 +306,6 @@ constraint_test!(
     REACH_JX_COLS,
     REACH_JU_ROWS,
     REACH_JU_COLS
-);
-constraint_test!(
-    arm_elbow_constraint,
-    planar_arm,
-    "planar_arm",
-    "elbow",
-    constraint_elbow,
-    constraint_elbow_jacobian,
-    ELBOW_ROWS,
-    ELBOW_JX_NNZ,
-    ELBOW_JU_NNZ,
-    ELBOW_JX_ROWS,
-    ELBOW_JX_COLS,
-    ELBOW_JU_ROWS,
-    ELBOW_JU_COLS
 );
 
 #[test]

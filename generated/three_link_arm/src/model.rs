@@ -1,4 +1,4 @@
-//! Model of `planar_arm`: 8 states, 3 controls, 15 nodes.
+//! Model of `three_link_arm`: 8 states, 3 controls, 15 nodes.
 #![allow(
     clippy::approx_constant,
     clippy::excessive_precision,
@@ -31,15 +31,12 @@ pub struct Params {
     pub target: [Real; 2],
     /// Runtime parameter `floor`.
     pub floor: Real,
-    /// Runtime parameter `waypoints`.
-    pub waypoints: [[Real; 2]; 3],
 }
 impl Params {
     /// The values written in the problem description.
     pub const DEFAULT: Params = Params {
-        target: [1.2, 1.0],
-        floor: -0.5,
-        waypoints: [[0.5, 1.0], [1.0, 1.2], [1.5, 0.5]],
+        target: [-1.2, 1.2],
+        floor: -1.0,
     };
 }
 impl Default for Params {
@@ -91,13 +88,13 @@ pub const SETTINGS: Settings = Settings {
     substeps: 10,
     max_iterations: 200,
     trust_region_weight: 0.1,
-    virtual_control_weight: 1.0,
+    virtual_control_weight: 100.0,
     virtual_buffer_weight: 1.0,
     cost_weight: 0.01,
     tol_trust_region: 0.0001,
     tol_virtual_control: 1e-8,
     tol_virtual_buffer: 0.0001,
-    ctcs_tolerance: 0.0001,
+    ctcs_tolerance: 1e-9,
     trust_region_factor: 2.0,
     max_weight_scaling: 100.0,
 };
@@ -123,8 +120,8 @@ pub const DILATION_BOUNDS: (Real, Real) = (3.0, 3.0);
 /// Lower state bounds (`None`: inactive).
 pub const STATE_LOWER: [Option<Real>; NX] = [
     Some(-3.141592653589793),
-    Some(-3.141592653589793),
-    Some(-3.141592653589793),
+    Some(-2.4),
+    Some(-2.0),
     Some(-5.0),
     Some(-5.0),
     Some(-5.0),
@@ -134,8 +131,8 @@ pub const STATE_LOWER: [Option<Real>; NX] = [
 /// Upper state bounds (`None`: inactive).
 pub const STATE_UPPER: [Option<Real>; NX] = [
     Some(3.141592653589793),
-    Some(3.141592653589793),
-    Some(3.141592653589793),
+    Some(2.4),
+    Some(2.0),
     Some(5.0),
     Some(5.0),
     Some(5.0),
@@ -143,14 +140,14 @@ pub const STATE_UPPER: [Option<Real>; NX] = [
     None,
 ];
 /// Lower control bounds (`None`: inactive).
-pub const CONTROL_LOWER: [Option<Real>; NU] = [Some(-50.0), Some(-50.0), Some(-50.0)];
+pub const CONTROL_LOWER: [Option<Real>; NU] = [Some(-80.0), Some(-40.0), Some(-15.0)];
 /// Upper control bounds (`None`: inactive).
-pub const CONTROL_UPPER: [Option<Real>; NU] = [Some(50.0), Some(50.0), Some(50.0)];
+pub const CONTROL_UPPER: [Option<Real>; NU] = [Some(80.0), Some(40.0), Some(15.0)];
 /// Fixed initial state components (`None`: free).
 pub const INITIAL_STATE: [Option<Real>; NX] = [
-    Some(-1.5),
-    Some(0.5),
-    Some(0.2),
+    Some(-1.2),
+    Some(1.0),
+    Some(0.8),
     Some(0.0),
     Some(0.0),
     Some(0.0),
@@ -170,21 +167,129 @@ pub const FINAL_STATE: [Option<Real>; NX] = [
 ];
 /// State guess at every node.
 pub const STATE_GUESS: [[Real; NX]; NODES] = [
-    [-1.5, 0.5, 0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
-    [-1.5, 0.5, 0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
-    [-1.5, 0.5, 0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
-    [-1.5, 0.5, 0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
-    [-1.5, 0.5, 0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
-    [-1.5, 0.5, 0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
-    [-1.5, 0.5, 0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
-    [-1.5, 0.5, 0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
-    [-1.5, 0.5, 0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
-    [-1.5, 0.5, 0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
-    [-1.5, 0.5, 0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
-    [-1.5, 0.5, 0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
-    [-1.5, 0.5, 0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
-    [-1.5, 0.5, 0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
-    [-1.5, 0.5, 0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [-1.2, 1.0, 0.8, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [
+        -1.002857142857143,
+        1.0114285714285713,
+        0.7928571428571429,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+    ],
+    [
+        -0.8057142857142857,
+        1.022857142857143,
+        0.7857142857142857,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+    ],
+    [
+        -0.6085714285714287,
+        1.0342857142857143,
+        0.7785714285714286,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+    ],
+    [
+        -0.4114285714285715,
+        1.0457142857142856,
+        0.7714285714285715,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+    ],
+    [
+        -0.2142857142857143,
+        1.0571428571428572,
+        0.7642857142857143,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+    ],
+    [
+        -0.01714285714285735,
+        1.0685714285714285,
+        0.7571428571428571,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+    ],
+    [0.17999999999999994, 1.08, 0.75, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [
+        0.377142857142857,
+        1.0914285714285714,
+        0.7428571428571429,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+    ],
+    [
+        0.5742857142857143,
+        1.1028571428571428,
+        0.7357142857142857,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+    ],
+    [
+        0.7714285714285714,
+        1.1142857142857143,
+        0.7285714285714285,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+    ],
+    [
+        0.9685714285714282,
+        1.1257142857142857,
+        0.7214285714285714,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+    ],
+    [
+        1.1657142857142853,
+        1.137142857142857,
+        0.7142857142857143,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+    ],
+    [
+        1.3628571428571428,
+        1.1485714285714286,
+        0.7071428571428571,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+    ],
+    [1.5599999999999998, 1.16, 0.7, 0.0, 0.0, 0.0, 0.0, 0.0],
 ];
 /// Control guess at every node.
 pub const CONTROL_GUESS: [[Real; NU]; NODES] = [
@@ -216,11 +321,11 @@ pub const A_NNZ: usize = 21;
 pub const B_NNZ: usize = 6;
 /// Row of each entry of `df/dx`.
 pub const A_ROWS: [usize; 21] = [
-    0, 1, 2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 6, 6, 6, 7, 7, 7,
+    0, 1, 2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 6, 6, 6, 6, 6, 6,
 ];
 /// Column of each entry of `df/dx`.
 pub const A_COLS: [usize; 21] = [
-    3, 4, 5, 0, 1, 2, 3, 0, 1, 2, 4, 0, 1, 2, 5, 0, 1, 2, 0, 1, 2,
+    3, 4, 5, 0, 1, 2, 3, 0, 1, 2, 4, 0, 1, 2, 5, 0, 1, 2, 3, 4, 5,
 ];
 /// Row of each entry of `df/du`.
 pub const B_ROWS: [usize; 6] = [3, 4, 5, 7, 7, 7];
@@ -267,36 +372,70 @@ pub fn dynamics(x: &[Real; NX], u: &[Real; NU], s: Real, p: &Params, f: &mut [Re
     let t36: Real = p.floor - t35;
     let t37: Real = Float::max(0.0, t36);
     let t38: Real = t37 * t37;
-    let t39: Real = t38 * s;
-    let t40: Real = u[2] * u[2];
-    let t41: Real = u[0] * u[0];
-    let t42: Real = u[1] * u[1];
-    let t43: Real = t41 + t42;
-    let t44: Real = t40 + t43;
-    let t45: Real = 0.001 * t44;
-    let mut t46: Real = 0.0;
-    let t47: Real = 0.8 * t9;
-    let t48: Real = t7 + t47;
-    let t49: Real = t48 + t6;
-    for elem_waypoints in p.waypoints.iter() {
-        let t50: Real = t49 - elem_waypoints[0];
-        let t51: Real = t50 * t50;
-        let t52: Real = t35 - elem_waypoints[1];
-        let t53: Real = t52 * t52;
-        let t54: Real = t51 + t53;
-        t46 += t54;
-    }
-    let t55: Real = 0.1 * t46;
-    let t56: Real = t45 + t55;
-    let t57: Real = t56 * s;
+    let t39: Real = (-5.0) - x[5];
+    let t40: Real = Float::max(0.0, t39);
+    let t41: Real = t40 * t40;
+    let t42: Real = x[5] - 5.0;
+    let t43: Real = Float::max(0.0, t42);
+    let t44: Real = t43 * t43;
+    let t45: Real = (-5.0) - x[4];
+    let t46: Real = Float::max(0.0, t45);
+    let t47: Real = t46 * t46;
+    let t48: Real = x[4] - 5.0;
+    let t49: Real = Float::max(0.0, t48);
+    let t50: Real = t49 * t49;
+    let t51: Real = (-5.0) - x[3];
+    let t52: Real = Float::max(0.0, t51);
+    let t53: Real = t52 * t52;
+    let t54: Real = x[3] - 5.0;
+    let t55: Real = Float::max(0.0, t54);
+    let t56: Real = t55 * t55;
+    let t57: Real = (-2.0) - x[2];
+    let t58: Real = Float::max(0.0, t57);
+    let t59: Real = t58 * t58;
+    let t60: Real = x[2] - 2.0;
+    let t61: Real = Float::max(0.0, t60);
+    let t62: Real = t61 * t61;
+    let t63: Real = (-2.4) - x[1];
+    let t64: Real = Float::max(0.0, t63);
+    let t65: Real = t64 * t64;
+    let t66: Real = x[1] - 2.4;
+    let t67: Real = Float::max(0.0, t66);
+    let t68: Real = t67 * t67;
+    let t69: Real = x[0] - 3.141592653589793;
+    let t70: Real = Float::max(0.0, t69);
+    let t71: Real = t70 * t70;
+    let t72: Real = (-3.141592653589793) - x[0];
+    let t73: Real = Float::max(0.0, t72);
+    let t74: Real = t73 * t73;
+    let t75: Real = t71 + t74;
+    let t76: Real = t68 + t75;
+    let t77: Real = t65 + t76;
+    let t78: Real = t62 + t77;
+    let t79: Real = t59 + t78;
+    let t80: Real = t56 + t79;
+    let t81: Real = t53 + t80;
+    let t82: Real = t50 + t81;
+    let t83: Real = t47 + t82;
+    let t84: Real = t44 + t83;
+    let t85: Real = t41 + t84;
+    let t86: Real = t38 + t85;
+    let t87: Real = t86 * s;
+    let t88: Real = u[2] * u[2];
+    let t89: Real = u[0] * u[0];
+    let t90: Real = u[1] * u[1];
+    let t91: Real = t89 + t90;
+    let t92: Real = t88 + t91;
+    let t93: Real = 0.001 * t92;
+    let t94: Real = t93 * s;
     f[0] = t0;
     f[1] = t1;
     f[2] = t2;
     f[3] = t17;
     f[4] = t23;
     f[5] = t28;
-    f[6] = t39;
-    f[7] = t57;
+    f[6] = t87;
+    f[7] = t94;
 }
 /// The dilated dynamics with its exact Jacobians: `a = df/dx` (entries at
 /// `A_ROWS[k], A_COLS[k]`), `b = df/du` (at `B_ROWS`, `B_COLS`) and the
@@ -351,158 +490,193 @@ pub fn dynamics_jacobians(
     let t36: Real = p.floor - t35;
     let t37: Real = Float::max(0.0, t36);
     let t38: Real = t37 * t37;
-    let t39: Real = t38 * s;
-    let t40: Real = u[2] * u[2];
-    let t41: Real = u[0] * u[0];
-    let t42: Real = u[1] * u[1];
-    let t43: Real = t41 + t42;
-    let t44: Real = t40 + t43;
-    let t45: Real = 0.001 * t44;
-    let mut t46: Real = 0.0;
-    let t47: Real = 0.8 * t9;
-    let t48: Real = t7 + t47;
-    let t49: Real = t48 + t6;
-    for elem_waypoints in p.waypoints.iter() {
-        let t50: Real = t49 - elem_waypoints[0];
-        let t51: Real = t50 * t50;
-        let t52: Real = t35 - elem_waypoints[1];
-        let t53: Real = t52 * t52;
-        let t54: Real = t51 + t53;
-        t46 += t54;
-    }
-    let t55: Real = 0.1 * t46;
-    let t56: Real = t45 + t55;
-    let t57: Real = t56 * s;
-    let t58: Real = 3.0 * t29;
-    let t59: Real = -t58;
-    let t60: Real = 1.6 * t30;
-    let t61: Real = t59 - t60;
-    let t62: Real = t61 - t34;
-    let t63: Real = 9.81 * t62;
-    let t64: Real = s * t63;
-    let t65: Real = -t64;
-    let t66: Real = -t34;
-    let t67: Real = t66 - t60;
-    let t68: Real = 9.81 * t67;
-    let t69: Real = s * t68;
-    let t70: Real = -t69;
-    let t71: Real = 9.81 * t34;
-    let t72: Real = s * t71;
-    let t73: Real = (-0.1) * s;
-    let t74: Real = 0.8 * t9;
-    let t75: Real = t7 + t74;
-    let t76: Real = t75 + t6;
-    let t77: Real = if t36 > 0.0 { 1.0 } else { 0.0 };
-    let t78: Real = t76 * t77;
-    let t79: Real = 2.0 * t37;
-    let t80: Real = t78 * t79;
-    let t81: Real = s * t80;
-    let t82: Real = -t81;
-    let t83: Real = t74 + t6;
-    let t84: Real = t77 * t83;
-    let t85: Real = t79 * t84;
-    let t86: Real = s * t85;
-    let t87: Real = -t86;
-    let t88: Real = t6 * t77;
-    let t89: Real = t79 * t88;
-    let t90: Real = s * t89;
-    let t91: Real = -t90;
-    let mut t92: Real = 0.0;
-    let t93: Real = -t29;
-    let t94: Real = t93 - t31;
-    let t95: Real = t94 - t34;
-    for elem_waypoints in p.waypoints.iter() {
-        let t96: Real = t76 - elem_waypoints[0];
-        let t97: Real = 2.0 * t96;
-        let t98: Real = t95 * t97;
-        let t99: Real = t35 - elem_waypoints[1];
-        let t100: Real = 2.0 * t99;
-        let t101: Real = t76 * t100;
-        let t102: Real = t98 + t101;
-        t92 += t102;
-    }
-    let t103: Real = 0.1 * t92;
-    let t104: Real = s * t103;
-    let mut t105: Real = 0.0;
-    let t106: Real = -t31;
-    let t107: Real = t106 - t34;
-    for elem_waypoints in p.waypoints.iter() {
-        let t108: Real = t76 - elem_waypoints[0];
-        let t109: Real = 2.0 * t108;
-        let t110: Real = t109 * t107;
-        let t111: Real = t35 - elem_waypoints[1];
-        let t112: Real = 2.0 * t111;
-        let t113: Real = t83 * t112;
-        let t114: Real = t110 + t113;
-        t105 += t114;
-    }
-    let t115: Real = 0.1 * t105;
-    let t116: Real = s * t115;
-    let mut t117: Real = 0.0;
-    for elem_waypoints in p.waypoints.iter() {
-        let t118: Real = t35 - elem_waypoints[1];
-        let t119: Real = 2.0 * t118;
-        let t120: Real = t6 * t119;
-        let t121: Real = t76 - elem_waypoints[0];
-        let t122: Real = 2.0 * t121;
-        let t123: Real = t34 * t122;
-        let t124: Real = t120 - t123;
-        t117 += t124;
-    }
-    let t125: Real = 0.1 * t117;
+    let t39: Real = (-5.0) - x[5];
+    let t40: Real = Float::max(0.0, t39);
+    let t41: Real = t40 * t40;
+    let t42: Real = x[5] - 5.0;
+    let t43: Real = Float::max(0.0, t42);
+    let t44: Real = t43 * t43;
+    let t45: Real = (-5.0) - x[4];
+    let t46: Real = Float::max(0.0, t45);
+    let t47: Real = t46 * t46;
+    let t48: Real = x[4] - 5.0;
+    let t49: Real = Float::max(0.0, t48);
+    let t50: Real = t49 * t49;
+    let t51: Real = (-5.0) - x[3];
+    let t52: Real = Float::max(0.0, t51);
+    let t53: Real = t52 * t52;
+    let t54: Real = x[3] - 5.0;
+    let t55: Real = Float::max(0.0, t54);
+    let t56: Real = t55 * t55;
+    let t57: Real = (-2.0) - x[2];
+    let t58: Real = Float::max(0.0, t57);
+    let t59: Real = t58 * t58;
+    let t60: Real = x[2] - 2.0;
+    let t61: Real = Float::max(0.0, t60);
+    let t62: Real = t61 * t61;
+    let t63: Real = (-2.4) - x[1];
+    let t64: Real = Float::max(0.0, t63);
+    let t65: Real = t64 * t64;
+    let t66: Real = x[1] - 2.4;
+    let t67: Real = Float::max(0.0, t66);
+    let t68: Real = t67 * t67;
+    let t69: Real = x[0] - 3.141592653589793;
+    let t70: Real = Float::max(0.0, t69);
+    let t71: Real = t70 * t70;
+    let t72: Real = (-3.141592653589793) - x[0];
+    let t73: Real = Float::max(0.0, t72);
+    let t74: Real = t73 * t73;
+    let t75: Real = t71 + t74;
+    let t76: Real = t68 + t75;
+    let t77: Real = t65 + t76;
+    let t78: Real = t62 + t77;
+    let t79: Real = t59 + t78;
+    let t80: Real = t56 + t79;
+    let t81: Real = t53 + t80;
+    let t82: Real = t50 + t81;
+    let t83: Real = t47 + t82;
+    let t84: Real = t44 + t83;
+    let t85: Real = t41 + t84;
+    let t86: Real = t38 + t85;
+    let t87: Real = t86 * s;
+    let t88: Real = u[2] * u[2];
+    let t89: Real = u[0] * u[0];
+    let t90: Real = u[1] * u[1];
+    let t91: Real = t89 + t90;
+    let t92: Real = t88 + t91;
+    let t93: Real = 0.001 * t92;
+    let t94: Real = t93 * s;
+    let t95: Real = 3.0 * t29;
+    let t96: Real = -t95;
+    let t97: Real = 1.6 * t30;
+    let t98: Real = t96 - t97;
+    let t99: Real = t98 - t34;
+    let t100: Real = 9.81 * t99;
+    let t101: Real = s * t100;
+    let t102: Real = -t101;
+    let t103: Real = -t34;
+    let t104: Real = t103 - t97;
+    let t105: Real = 9.81 * t104;
+    let t106: Real = s * t105;
+    let t107: Real = -t106;
+    let t108: Real = 9.81 * t34;
+    let t109: Real = s * t108;
+    let t110: Real = (-0.1) * s;
+    let t111: Real = if t69 > 0.0 { 1.0 } else { 0.0 };
+    let t112: Real = 2.0 * t70;
+    let t113: Real = t111 * t112;
+    let t114: Real = if t72 > 0.0 { 1.0 } else { 0.0 };
+    let t115: Real = 2.0 * t73;
+    let t116: Real = t114 * t115;
+    let t117: Real = t113 - t116;
+    let t118: Real = 0.8 * t9;
+    let t119: Real = t7 + t118;
+    let t120: Real = t119 + t6;
+    let t121: Real = if t36 > 0.0 { 1.0 } else { 0.0 };
+    let t122: Real = t120 * t121;
+    let t123: Real = 2.0 * t37;
+    let t124: Real = t122 * t123;
+    let t125: Real = t117 - t124;
     let t126: Real = s * t125;
-    let t127: Real = 2.0 * u[0];
-    let t128: Real = 0.001 * t127;
-    let t129: Real = s * t128;
-    let t130: Real = 2.0 * u[1];
-    let t131: Real = 0.001 * t130;
-    let t132: Real = s * t131;
-    let t133: Real = 2.0 * u[2];
-    let t134: Real = 0.001 * t133;
-    let t135: Real = s * t134;
+    let t127: Real = if t66 > 0.0 { 1.0 } else { 0.0 };
+    let t128: Real = 2.0 * t67;
+    let t129: Real = t127 * t128;
+    let t130: Real = if t63 > 0.0 { 1.0 } else { 0.0 };
+    let t131: Real = 2.0 * t64;
+    let t132: Real = t130 * t131;
+    let t133: Real = t129 - t132;
+    let t134: Real = t118 + t6;
+    let t135: Real = t121 * t134;
+    let t136: Real = t123 * t135;
+    let t137: Real = t133 - t136;
+    let t138: Real = s * t137;
+    let t139: Real = if t60 > 0.0 { 1.0 } else { 0.0 };
+    let t140: Real = 2.0 * t61;
+    let t141: Real = t139 * t140;
+    let t142: Real = if t57 > 0.0 { 1.0 } else { 0.0 };
+    let t143: Real = 2.0 * t58;
+    let t144: Real = t142 * t143;
+    let t145: Real = t141 - t144;
+    let t146: Real = t6 * t121;
+    let t147: Real = t123 * t146;
+    let t148: Real = t145 - t147;
+    let t149: Real = s * t148;
+    let t150: Real = if t54 > 0.0 { 1.0 } else { 0.0 };
+    let t151: Real = 2.0 * t55;
+    let t152: Real = t150 * t151;
+    let t153: Real = if t51 > 0.0 { 1.0 } else { 0.0 };
+    let t154: Real = 2.0 * t52;
+    let t155: Real = t153 * t154;
+    let t156: Real = t152 - t155;
+    let t157: Real = s * t156;
+    let t158: Real = if t48 > 0.0 { 1.0 } else { 0.0 };
+    let t159: Real = 2.0 * t49;
+    let t160: Real = t158 * t159;
+    let t161: Real = if t45 > 0.0 { 1.0 } else { 0.0 };
+    let t162: Real = 2.0 * t46;
+    let t163: Real = t161 * t162;
+    let t164: Real = t160 - t163;
+    let t165: Real = s * t164;
+    let t166: Real = if t42 > 0.0 { 1.0 } else { 0.0 };
+    let t167: Real = 2.0 * t43;
+    let t168: Real = t166 * t167;
+    let t169: Real = if t39 > 0.0 { 1.0 } else { 0.0 };
+    let t170: Real = 2.0 * t40;
+    let t171: Real = t169 * t170;
+    let t172: Real = t168 - t171;
+    let t173: Real = s * t172;
+    let t174: Real = 2.0 * u[0];
+    let t175: Real = 0.001 * t174;
+    let t176: Real = s * t175;
+    let t177: Real = 2.0 * u[1];
+    let t178: Real = 0.001 * t177;
+    let t179: Real = s * t178;
+    let t180: Real = 2.0 * u[2];
+    let t181: Real = 0.001 * t180;
+    let t182: Real = s * t181;
     f[0] = t0;
     f[1] = t1;
     f[2] = t2;
     f[3] = t17;
     f[4] = t23;
     f[5] = t28;
-    f[6] = t39;
-    f[7] = t57;
+    f[6] = t87;
+    f[7] = t94;
     a[0] = s;
     a[1] = s;
     a[2] = s;
-    a[3] = t65;
-    a[4] = t70;
-    a[5] = t72;
-    a[6] = t73;
-    a[7] = t70;
-    a[8] = t70;
-    a[9] = t72;
-    a[10] = t73;
-    a[11] = t72;
-    a[12] = t72;
-    a[13] = t72;
-    a[14] = t73;
-    a[15] = t82;
-    a[16] = t87;
-    a[17] = t91;
-    a[18] = t104;
-    a[19] = t116;
-    a[20] = t126;
+    a[3] = t102;
+    a[4] = t107;
+    a[5] = t109;
+    a[6] = t110;
+    a[7] = t107;
+    a[8] = t107;
+    a[9] = t109;
+    a[10] = t110;
+    a[11] = t109;
+    a[12] = t109;
+    a[13] = t109;
+    a[14] = t110;
+    a[15] = t126;
+    a[16] = t138;
+    a[17] = t149;
+    a[18] = t157;
+    a[19] = t165;
+    a[20] = t173;
     b[0] = s;
     b[1] = s;
     b[2] = s;
-    b[3] = t129;
-    b[4] = t132;
-    b[5] = t135;
+    b[3] = t176;
+    b[4] = t179;
+    b[5] = t182;
     ds[0] = x[3];
     ds[1] = x[4];
     ds[2] = x[5];
     ds[3] = t16;
     ds[4] = t22;
     ds[5] = t27;
-    ds[6] = t38;
-    ds[7] = t56;
+    ds[6] = t86;
+    ds[7] = t93;
 }
 /// How a constraint enters the convex subproblem.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -551,40 +725,14 @@ pub struct ConstraintInfo {
     pub at: &'static [(usize, usize)],
 }
 /// Every nodal constraint.
-pub const CONSTRAINTS: [ConstraintInfo; 2] = [
-    ConstraintInfo {
-        name: "reach",
-        class: ConstraintClass::Nonconvex,
-        form: ConstraintForm::Zero,
-        rows: 2,
-        count: 1,
-        at: &[(14, 0)],
-    },
-    ConstraintInfo {
-        name: "elbow",
-        class: ConstraintClass::Nonconvex,
-        form: ConstraintForm::NonPositive,
-        rows: 1,
-        count: 1,
-        at: &[
-            (0, 0),
-            (1, 0),
-            (2, 0),
-            (3, 0),
-            (4, 0),
-            (5, 0),
-            (6, 0),
-            (7, 0),
-            (8, 0),
-            (9, 0),
-            (10, 0),
-            (11, 0),
-            (12, 0),
-            (13, 0),
-            (14, 0),
-        ],
-    },
-];
+pub const CONSTRAINTS: [ConstraintInfo; 1] = [ConstraintInfo {
+    name: "reach",
+    class: ConstraintClass::Nonconvex,
+    form: ConstraintForm::Zero,
+    rows: 2,
+    count: 1,
+    at: &[(14, 0)],
+}];
 /// Rows of the constraint map.
 pub const REACH_ROWS: usize = 2;
 /// Nonzeros of the state Jacobian.
@@ -678,60 +826,5 @@ pub fn constraint_reach_jacobian(
     jx[3] = t8;
     jx[4] = t24;
     jx[5] = t7;
-    true
-}
-/// Rows of the constraint map.
-pub const ELBOW_ROWS: usize = 1;
-/// Nonzeros of the state Jacobian.
-pub const ELBOW_JX_NNZ: usize = 1;
-/// Nonzeros of the control Jacobian.
-pub const ELBOW_JU_NNZ: usize = 0;
-/// Row of each entry of the state Jacobian.
-pub const ELBOW_JX_ROWS: [usize; 1] = [0];
-/// Column of each entry of the state Jacobian.
-pub const ELBOW_JX_COLS: [usize; 1] = [1];
-/// Row of each entry of the control Jacobian.
-pub const ELBOW_JU_ROWS: [usize; 0] = [];
-/// Column of each entry of the control Jacobian.
-pub const ELBOW_JU_COLS: [usize; 0] = [];
-/// Map `c` of constraint `elbow` at loop element `i`; false when `i` is out of range.
-pub fn constraint_elbow(
-    x: &[Real; NX],
-    u: &[Real; NU],
-    p: &Params,
-    i: usize,
-    c: &mut [Real; ELBOW_ROWS],
-) -> bool {
-    let _ = u;
-    let _ = p;
-    let _ = i;
-    let t0: Real = Float::sin(x[1]);
-    let t1: Real = Float::cos(x[1]);
-    let t2: Real = Float::atan2(t0, t1);
-    let t3: Real = t2 - 2.5;
-    c[0] = t3;
-    true
-}
-/// Map of constraint `elbow` and its sparse Jacobians; false when `i` is out of range.
-#[allow(clippy::too_many_arguments)]
-pub fn constraint_elbow_jacobian(
-    x: &[Real; NX],
-    u: &[Real; NU],
-    p: &Params,
-    i: usize,
-    c: &mut [Real; ELBOW_ROWS],
-    jx: &mut [Real; ELBOW_JX_NNZ],
-    ju: &mut [Real; ELBOW_JU_NNZ],
-) -> bool {
-    let _ = u;
-    let _ = p;
-    let _ = i;
-    let _ = ju;
-    let t0: Real = Float::sin(x[1]);
-    let t1: Real = Float::cos(x[1]);
-    let t2: Real = Float::atan2(t0, t1);
-    let t3: Real = t2 - 2.5;
-    c[0] = t3;
-    jx[0] = 1.0;
     true
 }

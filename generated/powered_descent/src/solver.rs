@@ -1,4 +1,4 @@
-//!The SCvx solver of `rocket_descent`: subproblem layout, conic KKT pattern and the [`Solver`] with all its storage.
+//!The SCvx solver of `powered_descent`: subproblem layout, conic KKT pattern and the [`Solver`] with all its storage.
 #![allow(clippy::unreadable_literal, clippy::large_stack_arrays)]
 use crate::model::{self, NODES, NU, NX, Real};
 use ::solver_core::Float;

@@ -1,4 +1,4 @@
-//! Model of `rocket_descent`: 8 states, 3 controls, 10 nodes.
+//! Model of `powered_descent`: 8 states, 3 controls, 10 nodes.
 #![allow(
     clippy::approx_constant,
     clippy::excessive_precision,
