@@ -811,44 +811,71 @@ fn scvx_firmware_runs_match_the_host_and_are_measured() {
     run_kind(Kind::Scvx);
 }
 
-/// Builds the `nopanic` bin of every crate of `kind` with the `panic-never`
-/// handler; on a link failure, names the panic sites (find-panics.sh).
-fn panic_never(kind: Kind) {
+/// Builds the `nopanic` bin of every crate of `kind` accepted by `select`
+/// with the `panic-never` handler; on a link failure, names the panic sites
+/// (find-panics.sh). A crate whose storage outgrows the part is linked for
+/// the part's whole QEMU board instead (the check is about code paths, not
+/// sizes; the footprint runs report the fit).
+fn panic_never(kind: Kind, select: impl Fn(&str) -> bool) {
     if !tools_present() {
         return;
     }
     let _guard = build_lock();
     let mut failures = Vec::new();
-    for c in crates().iter().filter(|c| c.kind == kind) {
+    let mut checked = 0;
+    for c in crates()
+        .iter()
+        .filter(|c| c.kind == kind && select(&c.name))
+    {
         let case = case_dir(c);
-        let part = if c.scalar == "f64" { "m7" } else { "m4" };
-        if let Err(err) = build(&case, part, "nopanic", &["panic-never"]) {
-            if !err.contains("ERROR(panic-never)") {
-                failures.push(format!("{}: nopanic build failed:\n{err}", c.name));
-                continue;
+        let part = if c.scalar == "f64" {
+            &PARTS[0]
+        } else {
+            &PARTS[1]
+        };
+        let mut result = build(&case, part.name, "nopanic", &["panic-never"]).map(|_| part.name);
+        if let (Err(err), Some(board)) = (&result, part.board)
+            && overflow_message(err).is_some()
+        {
+            result = build(&case, board, "nopanic", &["panic-never"]).map(|_| board);
+        }
+        checked += 1;
+        match result {
+            Ok(linked) => println!("{}: links without panic paths on {linked}", c.name),
+            Err(err) if err.contains("ERROR(panic-never)") => {
+                let sites = script("find-panics.sh", &[&case, part.board.unwrap_or(part.name)]);
+                failures.push(format!(
+                    "{}: a panic is reachable from the solve on {}; sites:\n{}{}",
+                    c.name,
+                    part.name,
+                    String::from_utf8_lossy(&sites.stdout),
+                    String::from_utf8_lossy(&sites.stderr)
+                ));
             }
-            let sites = script("find-panics.sh", &[&case, part]);
-            failures.push(format!(
-                "{}: a panic is reachable from the solve on {part}; sites:\n{}{}",
-                c.name,
-                String::from_utf8_lossy(&sites.stdout),
-                String::from_utf8_lossy(&sites.stderr)
-            ));
+            Err(err) => failures.push(format!("{}: nopanic build failed:\n{err}", c.name)),
         }
     }
+    assert!(checked > 0, "no {} crate selected", kind.as_str());
     assert!(failures.is_empty(), "{}", failures.join("\n\n"));
 }
 
 #[test]
 fn conic_solve_links_without_panic_paths() {
-    panic_never(Kind::Conic);
+    panic_never(Kind::Conic, |_| true);
 }
 
+/// The quadrotor race's SCvx solve (discretization, subproblem fill, conic
+/// solve) has no reachable panic path, in every CI run.
 #[test]
-#[ignore = "model crates do not build for 32-bit targets yet; once they do, solver-core's scvx/solve.rs \
-            and discretize.rs keep about 50 panic sites (indexing) besides the conic ones"]
+fn race_solve_links_without_panic_paths() {
+    panic_never(Kind::Scvx, |name| name == "quadrotor_racing");
+}
+
+/// Every model crate (several minutes of release builds; run with `--ignored`).
+#[test]
+#[ignore = "long: a release build of every model crate for the target"]
 fn scvx_solve_links_without_panic_paths() {
-    panic_never(Kind::Scvx);
+    panic_never(Kind::Scvx, |_| true);
 }
 
 #[test]

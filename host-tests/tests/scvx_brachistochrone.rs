@@ -30,17 +30,12 @@ fn cycloid_reference_matches_the_published_value() {
     assert!((t - 1.801295).abs() < 1e-6, "{t}");
 }
 
-/// Trust-region weight for these tests: the description's default (0.1)
-/// meets the step tolerance while the final time still creeps down (it
-/// stops near 1.95 s); 1e-3 lets the steps reach the optimum.
-const WEIGHT: f64 = 1e-3;
-
 macro_rules! solve_with {
     ($krate:ident, $hold:expr) => {
         big_stack(move || {
             let mut s = Box::new($krate::solver::Solver::new());
+            // the problem files' own settings; only the hold varies
             s.settings.hold = $hold;
-            s.settings.trust_region_weight = WEIGHT;
             let sum = s.solve(&mut IterationLog::default());
             eprintln!("{} {:?}: {sum:?}", stringify!($krate), $hold);
             (sum.status, sum.final_time, sum.iterations)
@@ -50,10 +45,13 @@ macro_rules! solve_with {
 
 fn check_foh(result: (Status, f64, usize)) {
     let exact = cycloid_time(10.0, 5.0, 9.81);
-    let (status, tf, _) = result;
+    let (status, tf, iterations) = result;
     assert_eq!(status, Status::Converged);
     let rel = (tf - exact).abs() / exact;
     assert!(rel < 1e-3, "tf {tf} vs {exact}: {rel:.2e}");
+    // measured 12, 19 and 25 for 10, 20 and 40 nodes; a loop that creeps
+    // towards the optimum takes 45 to 130
+    assert!(iterations <= 35, "{iterations} iterations");
 }
 
 #[test]

@@ -141,26 +141,50 @@ pub fn integrate<F: Float, D: Dynamics<F>>(
     {
         return Err(DiscretizeError::Length);
     }
-    let (v, rest) = scratch.split_at_mut(len);
-    let (stage, rest) = rest.split_at_mut(len);
-    let (k, rest) = rest.split_at_mut(len);
-    let (acc, rest) = rest.split_at_mut(len);
-    let (f, rest) = rest.split_at_mut(nx);
-    let (ds, rest) = rest.split_at_mut(nx);
-    let (xs, rest) = rest.split_at_mut(nx);
-    let (u, rest) = rest.split_at_mut(nu);
-    let (a, rest) = rest.split_at_mut(st.a_rows.len());
-    let b = &mut rest[..st.b_rows.len()];
+    let mut rest = scratch;
+    let (
+        Some(v),
+        Some(stage),
+        Some(k),
+        Some(acc),
+        Some(f),
+        Some(ds),
+        Some(xs),
+        Some(u),
+        Some(a),
+        Some(b),
+    ) = (
+        take(&mut rest, len),
+        take(&mut rest, len),
+        take(&mut rest, len),
+        take(&mut rest, len),
+        take(&mut rest, nx),
+        take(&mut rest, nx),
+        take(&mut rest, nx),
+        take(&mut rest, nu),
+        take(&mut rest, st.a_rows.len()),
+        take(&mut rest, st.b_rows.len()),
+    )
+    else {
+        return Err(DiscretizeError::Length);
+    };
 
     // initial value: x0, identity, zeros
-    for r in 0..nx {
-        let row = &mut v[r * w..(r + 1) * w];
+    for (r, &x0r) in x0.iter().enumerate() {
+        let Some(row) = v.get_mut(r * w..(r + 1) * w) else {
+            return Err(DiscretizeError::Length);
+        };
         row.iter_mut().for_each(|e| *e = F::ZERO);
-        row[0] = x0[r];
-        row[1 + r] = F::ONE;
+        if let Some(e) = row.first_mut() {
+            *e = x0r;
+        }
+        if let Some(e) = row.get_mut(1 + r) {
+            *e = F::ONE;
+        }
     }
     let h = dtau / F::from_usize(substeps);
     let half = F::from_f64(0.5);
+    let two = F::ONE + F::ONE;
     let sixth = F::ONE / F::from_f64(6.0);
     let steps = F::from_usize(substeps);
     let ctx = Ctx {
@@ -176,35 +200,58 @@ pub fn integrate<F: Float, D: Dynamics<F>>(
         let dsig = F::ONE / steps;
         // k1 at sigma0
         ctx.derivative(dynamics, v, sigma0, k, f, ds, xs, u, a, b)?;
-        for i in 0..len {
-            acc[i] = k[i];
-            stage[i] = v[i] + half * h * k[i];
+        for (((ac, st), &vi), &ki) in acc
+            .iter_mut()
+            .zip(stage.iter_mut())
+            .zip(v.iter())
+            .zip(k.iter())
+        {
+            *ac = ki;
+            *st = vi + half * h * ki;
         }
         // k2 at the midpoint
         let mid = sigma0 + half * dsig;
         ctx.derivative(dynamics, stage, mid, k, f, ds, xs, u, a, b)?;
-        for i in 0..len {
-            acc[i] += (F::ONE + F::ONE) * k[i];
-            stage[i] = v[i] + half * h * k[i];
+        for (((ac, st), &vi), &ki) in acc
+            .iter_mut()
+            .zip(stage.iter_mut())
+            .zip(v.iter())
+            .zip(k.iter())
+        {
+            *ac += two * ki;
+            *st = vi + half * h * ki;
         }
         // k3 at the midpoint
         ctx.derivative(dynamics, stage, mid, k, f, ds, xs, u, a, b)?;
-        for i in 0..len {
-            acc[i] += (F::ONE + F::ONE) * k[i];
-            stage[i] = v[i] + h * k[i];
+        for (((ac, st), &vi), &ki) in acc
+            .iter_mut()
+            .zip(stage.iter_mut())
+            .zip(v.iter())
+            .zip(k.iter())
+        {
+            *ac += two * ki;
+            *st = vi + h * ki;
         }
         // k4 at the end
         ctx.derivative(dynamics, stage, sigma0 + dsig, k, f, ds, xs, u, a, b)?;
-        for i in 0..len {
-            acc[i] += k[i];
-            v[i] += h * sixth * acc[i];
+        for ((ac, vi), &ki) in acc.iter_mut().zip(v.iter_mut()).zip(k.iter()) {
+            *ac += ki;
+            *vi += h * sixth * *ac;
         }
     }
     if !v.iter().all(|e| e.is_finite()) {
         return Err(DiscretizeError::NonFinite);
     }
-    out.copy_from_slice(v);
+    out.iter_mut().zip(v.iter()).for_each(|(o, &e)| *o = e);
     Ok(())
+}
+
+/// Splits the first `n` floats off `rest`; `None` when it is shorter.
+fn take<'a, F>(rest: &mut &'a mut [F], n: usize) -> Option<&'a mut [F]> {
+    let r = core::mem::take(rest);
+    let (a, b) = r.split_at_mut_checked(n)?;
+    *rest = b;
+    Some(a)
 }
 
 struct Ctx<'s, 'a, F> {
@@ -240,30 +287,43 @@ impl<F: Float> Ctx<'_, '_, F> {
         for ((uj, &a), &b) in u.iter_mut().zip(self.u0).zip(self.u1) {
             *uj = lm * a + lp * b;
         }
-        for r in 0..nx {
-            xs[r] = v[r * w];
+        for (r, xr) in xs.iter_mut().enumerate() {
+            *xr = v.get(r * w).copied().unwrap_or(F::ZERO);
         }
         if !dynamics.eval(xs, u, self.s, f, a, b, ds) {
             return Err(DiscretizeError::Dynamics);
         }
         // dv = A * v[:, 1..] + [f | 0 | B lm | B lp | ds]
-        for r in 0..nx {
-            let row = &mut dv[r * w..(r + 1) * w];
+        for (r, (&fr, &dr)) in f.iter().zip(ds.iter()).enumerate() {
+            let Some(row) = dv.get_mut(r * w..(r + 1) * w) else {
+                return Err(DiscretizeError::Length);
+            };
             row.iter_mut().for_each(|e| *e = F::ZERO);
-            row[0] = f[r];
-            row[w - 1] = ds[r];
-        }
-        for (t, (&r, &c)) in self.st.a_rows.iter().zip(self.st.a_cols).enumerate() {
-            let val = a[t];
-            for j in 1..w {
-                let src = v[c * w + j];
-                dv[r * w + j] += val * src;
+            if let Some(e) = row.first_mut() {
+                *e = fr;
+            }
+            if let Some(e) = row.last_mut() {
+                *e = dr;
             }
         }
-        for (t, (&r, &c)) in self.st.b_rows.iter().zip(self.st.b_cols).enumerate() {
-            let val = b[t];
-            dv[r * w + 1 + nx + c] += val * lm;
-            dv[r * w + 1 + nx + nu + c] += val * lp;
+        for ((&r, &c), &val) in self.st.a_rows.iter().zip(self.st.a_cols).zip(a.iter()) {
+            let (Some(dst), Some(src)) = (
+                dv.get_mut(r * w + 1..(r + 1) * w),
+                v.get(c * w + 1..(c + 1) * w),
+            ) else {
+                return Err(DiscretizeError::Length);
+            };
+            for (d, &e) in dst.iter_mut().zip(src) {
+                *d += val * e;
+            }
+        }
+        for ((&r, &c), &val) in self.st.b_rows.iter().zip(self.st.b_cols).zip(b.iter()) {
+            if let Some(e) = dv.get_mut(r * w + 1 + nx + c) {
+                *e += val * lm;
+            }
+            if let Some(e) = dv.get_mut(r * w + 1 + nx + nu + c) {
+                *e += val * lp;
+            }
         }
         Ok(())
     }
@@ -290,16 +350,24 @@ pub fn affine_term<F: Float>(
     {
         return false;
     }
-    for r in 0..nx {
-        let row = &result[r * w..(r + 1) * w];
-        let mut acc = row[0] - row[w - 1] * s;
-        for j in 0..nx {
-            acc -= row[1 + j] * x0[j];
+    for (r, zr) in z.iter_mut().enumerate() {
+        let Some(row) = result.get(r * w..(r + 1) * w) else {
+            return false;
+        };
+        let (Some(&xr), Some(&sr)) = (row.first(), row.last()) else {
+            return false;
+        };
+        let mut acc = xr - sr * s;
+        let cols = row.get(1..).unwrap_or(&[]);
+        let (phi, rest) = cols.split_at(nx.min(cols.len()));
+        let (bm, bp) = rest.split_at(nu.min(rest.len()));
+        for (&m, &e) in phi.iter().zip(x0) {
+            acc -= m * e;
         }
-        for j in 0..nu {
-            acc -= row[1 + nx + j] * u0[j] + row[1 + nx + nu + j] * u1[j];
+        for ((&m, &p), (&a, &b)) in bm.iter().zip(bp).zip(u0.iter().zip(u1)) {
+            acc -= m * a + p * b;
         }
-        z[r] = acc;
+        *zr = acc;
     }
     true
 }

@@ -141,16 +141,16 @@ pub struct Settings {
 /// Settings of this model.
 pub const SETTINGS: Settings = Settings {
     discretization: Hold::Foh,
-    substeps: 10,
+    substeps: 40,
     max_iterations: 200,
-    trust_region_weight: 0.1,
+    trust_region_weight: 2.0,
     virtual_control_weight: 1.0,
     virtual_buffer_weight: 1.0,
     cost_weight: 0.01,
     tol_trust_region: 0.0001,
     tol_virtual_control: 1e-8,
     tol_virtual_buffer: 0.0001,
-    ctcs_tolerance: 0.0001,
+    ctcs_tolerance: 1e-9,
     trust_region_factor: 2.0,
     max_weight_scaling: 100.0,
 };

@@ -264,6 +264,18 @@ fn at<F: Float>(v: &[F], i: usize) -> F {
     v.get(i).copied().unwrap_or(F::ZERO)
 }
 
+/// Writes `v[i]` when it exists (indices come from the validated layout).
+fn set<F>(v: &mut [F], i: usize, value: F) {
+    if let Some(e) = v.get_mut(i) {
+        *e = value;
+    }
+}
+
+/// Copies the common prefix of two equally long slices.
+fn copy<F: Copy>(dst: &mut [F], src: &[F]) {
+    dst.iter_mut().zip(src).for_each(|(d, &e)| *d = e);
+}
+
 impl<F: Float> Lin<'_, F> {
     fn d(&self, k: usize, i: usize, col: usize) -> F {
         at(self.disc, k * self.rl + i * self.w + col)
@@ -468,20 +480,21 @@ fn linearize<F: Float, M: Model<F>>(
     true
 }
 
-/// Scaled 1-norm and largest entry of the nonlinear defects (the latter
-/// also covering CTCS increments beyond twice their allowance `eps`) and
-/// the buffer-type violation of the nonconvex constraints, from the
-/// current linearization.
+/// Scaled 1-norm of the nonlinear defects, the buffer-type violation of
+/// the nonconvex constraints, the largest scaled defect and the largest
+/// scaled excess of a nonlinear CTCS increment over twice its allowance
+/// `eps`, from the current linearization.
 fn infeasibility<F: Float>(
     lay: &Layout<'_, F>,
     st: &Structure<'_>,
     x: &[F],
     p: &Parts<'_, F>,
     eps: F,
-) -> (F, F, F) {
+) -> (F, F, F, F) {
     let (nx, w, rl) = (lay.nx, st.width(), st.result_len());
     let mut defect = F::ZERO;
     let mut defect_max = F::ZERO;
+    let mut ctcs_excess = F::ZERO;
     for k in 0..lay.intervals() {
         for i in 0..nx {
             let d = at(p.disc, k * rl + i * w) - at(x, (k + 1) * nx + i);
@@ -495,7 +508,8 @@ fn infeasibility<F: Float>(
     for &i in lay.ctcs {
         for k in 0..lay.intervals() {
             let inc = at(p.disc, k * rl + i * w) - at(x, k * nx + i);
-            defect_max = defect_max.max((inc - eps - eps) / p.sx.get(i).copied().unwrap_or(F::ONE));
+            let scale = p.sx.get(i).copied().unwrap_or(F::ONE);
+            ctcs_excess = ctcs_excess.max((inc - eps - eps) / scale);
         }
     }
     let mut viol = F::ZERO;
@@ -509,7 +523,7 @@ fn infeasibility<F: Float>(
             oc += c.rows;
         }
     }
-    (defect, viol, defect_max)
+    (defect, viol, defect_max, ctcs_excess)
 }
 
 /// Violation measure of one constraint instance: sum of the positive parts.
@@ -678,15 +692,21 @@ pub fn solve<F: Float, M: Model<F>, O: Observer<F>>(
         b_rows: lay.b_rows,
         b_cols: lay.b_cols,
     };
-    for i in 0..nx {
-        let (a, b) = scale_of(lay.state_lower[i], lay.state_upper[i]);
-        p.sx[i] = a;
-        p.cx[i] = b;
+    for (((sx, cx), &lo), &hi) in
+        p.sx.iter_mut()
+            .zip(p.cx.iter_mut())
+            .zip(lay.state_lower)
+            .zip(lay.state_upper)
+    {
+        (*sx, *cx) = scale_of(lo, hi);
     }
-    for j in 0..nu {
-        let (a, b) = scale_of(lay.control_lower[j], lay.control_upper[j]);
-        p.su[j] = a;
-        p.cu[j] = b;
+    for (((su, cu), &lo), &hi) in
+        p.su.iter_mut()
+            .zip(p.cu.iter_mut())
+            .zip(lay.control_lower)
+            .zip(lay.control_upper)
+    {
+        (*su, *cu) = scale_of(lo, hi);
     }
     let sc = scale_of(Some(lay.dilation.0), Some(lay.dilation.1));
     // the objective is weighed in scaled units: the final time by the scale
@@ -707,9 +727,9 @@ pub fn solve<F: Float, M: Model<F>, O: Observer<F>>(
     if pat.p_colptr.len() != sub.n + 1 || pat.p_rowval.len() != ntr || cd.nnz_p != ntr {
         return invalid;
     }
-    p.xbest.copy_from_slice(x);
-    p.ubest.copy_from_slice(u);
-    p.sbest.copy_from_slice(s);
+    copy(p.xbest, x);
+    copy(p.ubest, u);
+    copy(p.sbest, s);
 
     let w0 = settings.trust_region_weight;
     let (wmin, wmax) = (
@@ -734,8 +754,13 @@ pub fn solve<F: Float, M: Model<F>, O: Observer<F>>(
             status = Status::EvaluationFailure;
             break;
         }
-        let (defect, viol, defect_max) = infeasibility(lay, &st, x, &p, settings.ctcs_tolerance);
-        if pending && defect_max <= settings.tol_defect && viol <= settings.tol_virtual_buffer {
+        let (defect, viol, defect_max, ctcs_excess) =
+            infeasibility(lay, &st, x, &p, settings.ctcs_tolerance);
+        if pending
+            && defect_max <= settings.tol_defect
+            && ctcs_excess <= settings.tol_defect
+            && viol <= settings.tol_virtual_buffer
+        {
             observer.on_phase(Phase::Done);
             status = Status::Converged;
             break;
@@ -749,13 +774,6 @@ pub fn solve<F: Float, M: Model<F>, O: Observer<F>>(
         let merit = settings.cost_weight * obj_ref
             + settings.virtual_control_weight * defect
             + settings.virtual_buffer_weight * viol;
-        if merit < best_merit || !have_best {
-            best_merit = merit;
-            have_best = true;
-            p.xbest.copy_from_slice(x);
-            p.ubest.copy_from_slice(u);
-            p.sbest.copy_from_slice(s);
-        }
         let mut ratio = F::ZERO;
         if let Some((m_prev, pred)) = prev {
             let predicted = m_prev - pred;
@@ -771,6 +789,13 @@ pub fn solve<F: Float, M: Model<F>, O: Observer<F>>(
                 }
             }
         }
+        if merit < best_merit || !have_best {
+            best_merit = merit;
+            have_best = true;
+            copy(p.xbest, x);
+            copy(p.ubest, u);
+            copy(p.sbest, s);
+        }
 
         observer.on_phase(Phase::Subproblem);
         // cost: P = 2 w on the trust-region columns, q = -2 w zbar + objective
@@ -778,30 +803,37 @@ pub fn solve<F: Float, M: Model<F>, O: Observer<F>>(
         p.pv.iter_mut().for_each(|e| *e = two_w);
         p.q.iter_mut().for_each(|e| *e = F::ZERO);
         for k in 0..nn {
-            for i in 0..nx {
-                let zh = (x[k * nx + i] - p.cx[i]) / p.sx[i];
-                p.q[lay.xcol(k, i)] = -two_w * zh;
+            let (Some(xk), Some(uk)) = (x.get(k * nx..(k + 1) * nx), u.get(k * nu..(k + 1) * nu))
+            else {
+                continue;
+            };
+            for (i, ((&xv, &c), &sv)) in xk.iter().zip(p.cx.iter()).zip(p.sx.iter()).enumerate() {
+                set(p.q, lay.xcol(k, i), -two_w * (xv - c) / sv);
             }
-            for j in 0..nu {
-                let zh = (u[k * nu + j] - p.cu[j]) / p.su[j];
-                p.q[lay.ucol(k, j)] = -two_w * zh;
+            for (j, ((&uv, &c), &sv)) in uk.iter().zip(p.cu.iter()).zip(p.su.iter()).enumerate() {
+                set(p.q, lay.ucol(k, j), -two_w * (uv - c) / sv);
             }
         }
         let dtau = F::ONE / F::from_usize(n1);
         for (k, &sk) in s.iter().enumerate() {
             let zh = (sk - sc.1) / sc.0;
-            p.q[lay.scol(k)] =
-                -two_w * zh + settings.cost_weight * lay.objective_time * dtau * sc.0 / tscale;
+            set(
+                p.q,
+                lay.scol(k),
+                -two_w * zh + settings.cost_weight * lay.objective_time * dtau * sc.0 / tscale,
+            );
         }
         for &(i, wgt) in lay.objective_final {
-            if i < nx {
-                p.q[lay.xcol(nn - 1, i)] += settings.cost_weight * wgt;
+            if i < nx
+                && let Some(e) = p.q.get_mut(lay.xcol(nn - 1, i))
+            {
+                *e += settings.cost_weight * wgt;
             }
         }
         for k in 0..n1 {
             for i in 0..nx {
-                p.q[lay.vcol(k, i, false)] = settings.virtual_control_weight;
-                p.q[lay.vcol(k, i, true)] = settings.virtual_control_weight;
+                set(p.q, lay.vcol(k, i, false), settings.virtual_control_weight);
+                set(p.q, lay.vcol(k, i, true), settings.virtual_control_weight);
             }
         }
         for b in 0..sub.buffers {
@@ -908,19 +940,25 @@ pub fn solve<F: Float, M: Model<F>, O: Observer<F>>(
         let ox = &*p.ox;
         let mut step = F::ZERO;
         for k in 0..nn {
-            for i in 0..nx {
-                let old = x[k * nx + i];
-                let new = p.sx[i] * at(ox, lay.xcol(k, i)) + p.cx[i];
-                let d = (new - old) / p.sx[i];
+            let (Some(xk), Some(uk)) = (
+                x.get_mut(k * nx..(k + 1) * nx),
+                u.get_mut(k * nu..(k + 1) * nu),
+            ) else {
+                continue;
+            };
+            for (i, ((xv, &c), &sv)) in xk.iter_mut().zip(p.cx.iter()).zip(p.sx.iter()).enumerate()
+            {
+                let new = sv * at(ox, lay.xcol(k, i)) + c;
+                let d = (new - *xv) / sv;
                 step += d * d;
-                x[k * nx + i] = new;
+                *xv = new;
             }
-            for j in 0..nu {
-                let old = u[k * nu + j];
-                let new = p.su[j] * at(ox, lay.ucol(k, j)) + p.cu[j];
-                let d = (new - old) / p.su[j];
+            for (j, ((uv, &c), &sv)) in uk.iter_mut().zip(p.cu.iter()).zip(p.su.iter()).enumerate()
+            {
+                let new = sv * at(ox, lay.ucol(k, j)) + c;
+                let d = (new - *uv) / sv;
                 step += d * d;
-                u[k * nu + j] = new;
+                *uv = new;
             }
         }
         for (k, sk) in s.iter_mut().enumerate() {
@@ -938,7 +976,7 @@ pub fn solve<F: Float, M: Model<F>, O: Observer<F>>(
                 // only the difference enters the dynamics; the common part
                 // of the split is interior-point slack
                 vc += (a - b).abs();
-                vc_max = vc_max.max((a - b).abs() * p.sx[i]);
+                vc_max = vc_max.max((a - b).abs() * at(p.sx, i));
             }
         }
         last_vc_max = vc_max;
@@ -973,9 +1011,9 @@ pub fn solve<F: Float, M: Model<F>, O: Observer<F>>(
             && vb <= settings.tol_virtual_buffer;
     }
     if status != Status::Converged {
-        x.copy_from_slice(p.xbest);
-        u.copy_from_slice(p.ubest);
-        s.copy_from_slice(p.sbest);
+        copy(x, p.xbest);
+        copy(u, p.ubest);
+        copy(s, p.sbest);
     }
     // nodal constraint values of the returned trajectory
     let mut oc = 0;
