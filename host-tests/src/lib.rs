@@ -9,6 +9,7 @@ pub mod families;
 pub mod interp_dual;
 pub mod mpc;
 pub mod plots;
+pub mod reference;
 pub mod registry;
 pub mod scvx_check;
 pub mod tool;
