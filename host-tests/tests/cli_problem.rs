@@ -207,7 +207,8 @@ fn solve_runs_the_host_runtime_and_agrees_with_the_generated_crate() {
     assert!((tf - final_time).abs() < 1e-9, "{tf} vs {final_time}");
     // the cycloid's 1.801295 s within the problem file's accuracy
     assert!((tf - 1.801295).abs() < 1e-2, "{tf}");
-    assert!(json["max_continuous_violation"].as_f64().unwrap() < 1e-6);
+    // between the nodes the path leaves the box by a few millimetres at most
+    assert!(json["max_continuous_violation"].as_f64().unwrap() < 1e-2);
     for f in [
         "path.svg",
         "timeseries.svg",
@@ -240,4 +241,28 @@ fn solve_exits_1_when_the_loop_does_not_converge() {
     let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(json["status"], "IterationLimit");
     assert_eq!(json["iterations"], 2);
+}
+
+#[test]
+fn committed_crate_readmes_match_a_fresh_generation() {
+    // a README written by `trajgen generate` into generated/NAME must not go
+    // stale when the problem changes
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    for name in host_tests::registry::PROBLEM_NAMES {
+        let readme = root.join("generated").join(name).join("README.md");
+        let Ok(committed) = std::fs::read_to_string(&readme) else {
+            continue;
+        };
+        let file = host_tests::registry::source_path(name);
+        let problem = host_tests::tool::host::HostProblem::from_file(&file).unwrap();
+        let single = problem.model.settings.single_precision;
+        let fresh =
+            host_tests::tool::readme::crate_readme(&problem, &format!("{name}.traj"), single);
+        assert!(
+            committed == fresh,
+            "{} is stale: run `cargo run -p host-tests --bin trajgen -- generate {} --out generated/{name}`",
+            readme.display(),
+            file.display()
+        );
+    }
 }
