@@ -1,0 +1,130 @@
+//! Linear MPC benchmark (`shared/problems/linear_mpc.md`): per-step solve
+//! time of the closed loops on the figure-eight (`fig8v`) and the saturated
+//! hover recovery, ours and Clarabel (its Rust crate, set up once, `q` and
+//! `b` updated in place) in the same run, at the peers' tolerance (1e-8,
+//! the runtime's and Clarabel's default) and at the per-step settings of
+//! the tests (1e-10). N = 20 runs the generated crate `linear_mpc`; N = 10
+//! and 30 run the same runtime over host-side pattern slices.
+//!
+//! Each closed loop runs `RUNS` times; a step's time is its median over the
+//! runs, and the table gives the median, 99th percentile and maximum over
+//! the 200 steps (the peers: median of 5 runs). Neither solver is warm
+//! started (the runtime takes no initial point; Clarabel's interior-point
+//! method starts from its own point too).
+//!
+//! ```text
+//! cargo bench -p host-tests --bench linear_mpc
+//! cargo bench -p host-tests --bench linear_mpc -- --callgrind [fig8v|fig8|hover]
+//!     [--no-equilibrate] [--no-refine] [--tol-1e-8]
+//! ```
+//!
+//! The `--callgrind` mode runs one closed loop of the generated crate at the
+//! per-step settings (or with equilibration or refinement off, or the
+//! default tolerances), then checks each step's input against Clarabel's
+//! for the same state; under `valgrind --tool=callgrind
+//! --toggle-collect='linear_mpc::Solver::solve'` it counts the instructions
+//! of the 200 solves only.
+
+use host_tests::mpc::generated::{GENERATED_HORIZON, GeneratedStep};
+use host_tests::mpc::report::{TimedLoop, timed};
+use host_tests::mpc::scenario::{STEPS, Scenario, simulate, window};
+use host_tests::mpc::step::{ClarabelStep, HostStep, StepSolver};
+use host_tests::mpc::step_settings;
+use solver_core::conic::Settings;
+
+const RUNS: usize = 5;
+
+fn row(solver: &str, horizon: usize, tol: &str, l: &TimedLoop) {
+    println!(
+        "| {horizon} | {} | {solver} | {tol} | {:.1} / {:.1} / {:.1} | {} / {} | {} | {:.4} |",
+        l.scenario.name(),
+        l.median_s * 1e6,
+        l.p99_s * 1e6,
+        l.max_s * 1e6,
+        l.median_iterations(),
+        l.run.max_iterations(),
+        l.unsolved(),
+        l.run.tracking_rms
+    );
+}
+
+fn ours(horizon: usize, settings: Settings<f64>) -> Box<dyn StepSolver> {
+    if horizon == 20 {
+        Box::new(GeneratedStep::with_settings(settings))
+    } else {
+        Box::new(HostStep::with_settings(horizon, settings).expect("analysis"))
+    }
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    if let Some(at) = args.iter().position(|a| a == "--callgrind") {
+        let scenario = args
+            .get(at + 1)
+            .and_then(|n| Scenario::from_name(n))
+            .unwrap_or(Scenario::Fig8v);
+        let mut settings = step_settings();
+        if args.iter().any(|a| a == "--no-equilibrate") {
+            settings.equilibrate_enable = false;
+        }
+        if args.iter().any(|a| a == "--no-refine") {
+            settings.iterative_refinement_enable = false;
+        }
+        if args.iter().any(|a| a == "--tol-1e-8") {
+            let d = Settings::<f64>::default();
+            settings.tol_gap_abs = d.tol_gap_abs;
+            settings.tol_gap_rel = d.tol_gap_rel;
+            settings.tol_feas = d.tol_feas;
+        }
+        let mut s = GeneratedStep::with_settings(settings);
+        let run = simulate(&mut s, scenario, STEPS);
+        // the same loop at the per-step settings, outside the counted solves
+        let mut reference =
+            ClarabelStep::new(GENERATED_HORIZON, &step_settings()).expect("Clarabel setup");
+        let mut refs = Vec::new();
+        let path = scenario.path();
+        let mut worst_du: f64 = 0.0;
+        for (k, (x, out)) in run.states.iter().zip(&run.steps).enumerate() {
+            window(&path, k, GENERATED_HORIZON, &mut refs);
+            let theirs = reference.step(x, &refs);
+            for (a, b) in out.u0.iter().zip(&theirs.u0) {
+                worst_du = worst_du.max((a - b).abs());
+            }
+        }
+        println!(
+            "{}: {} steps, {} solved, {} iterations in all, max {}, max |u0 - u0_clarabel| {:.1e}",
+            scenario.name(),
+            run.steps.len(),
+            run.steps
+                .iter()
+                .filter(|s| s.status == solver_core::conic::Status::Solved)
+                .count(),
+            run.steps.iter().map(|s| s.iterations).sum::<usize>(),
+            run.max_iterations(),
+            worst_du
+        );
+        return;
+    }
+    let tolerances = [("1e-8", Settings::default()), ("1e-10", step_settings())];
+    println!(
+        "| N | loop | solver | tol | per step median / p99 / max [us] | iterations median / max | unsolved | position RMS [m] |"
+    );
+    println!("|---:|---|---|---|---|---|---:|---:|");
+    for horizon in [10, 20, 30] {
+        for scenario in [Scenario::Fig8v, Scenario::Hover] {
+            for (tol, settings) in &tolerances {
+                let name = if horizon == 20 {
+                    "ours (generated crate)"
+                } else {
+                    "ours (runtime)"
+                };
+                let mut s = ours(horizon, *settings);
+                let l = timed(s.as_mut(), scenario, RUNS);
+                row(name, horizon, tol, &l);
+                let mut c = ClarabelStep::new(horizon, settings).expect("Clarabel setup");
+                let l = timed(&mut c, scenario, RUNS);
+                row("Clarabel (Rust crate)", horizon, tol, &l);
+            }
+        }
+    }
+}
