@@ -27,7 +27,7 @@ fn series(file: &Path) -> (usize, usize) {
     (lines, circles)
 }
 
-fn main_job(problem: &str, out: &Path) -> serde_json::Value {
+fn main_job(problem: &str, out: &Path, extra: &[&str]) -> serde_json::Value {
     let run = Command::cargo_bin("demo")
         .unwrap()
         .args([
@@ -40,6 +40,7 @@ fn main_job(problem: &str, out: &Path) -> serde_json::Value {
             "--out",
         ])
         .arg(out)
+        .args(extra)
         .output()
         .unwrap();
     assert_eq!(
@@ -57,7 +58,10 @@ fn main_job(problem: &str, out: &Path) -> serde_json::Value {
 #[test]
 fn the_race_converges_in_the_expected_time_and_draws_its_gates() {
     let dir = tempfile::tempdir().unwrap();
-    let v = main_job("quadrotor_racing", dir.path());
+    // the reference needs seconds for the race in the test profile; its
+    // comparison is checked on the brachistochrone below
+    let v = main_job("quadrotor_racing", dir.path(), &["--no-reference"]);
+    assert!(v["reference"].is_null());
     assert_eq!(v["problem"], "quadrotor_racing");
     assert_eq!(v["converged"], true);
     assert_eq!(v["status"], "Converged");
@@ -92,10 +96,16 @@ fn the_race_converges_in_the_expected_time_and_draws_its_gates() {
 }
 
 #[test]
-fn the_brachistochrone_draws_a_planar_path() {
+fn the_brachistochrone_agrees_with_the_reference_and_draws_a_planar_path() {
     let dir = tempfile::tempdir().unwrap();
-    let v = main_job("brachistochrone", dir.path());
+    let v = main_job("brachistochrone", dir.path(), &[]);
     assert_eq!(v["converged"], true);
+    // every iteration recomputed by the reference, then its own solve
+    let r = &v["reference"];
+    assert_eq!(r["passed"], true, "{r}");
+    assert_eq!(r["lockstep_iterations"], v["iterations"], "{r}");
+    assert_eq!(r["reference_status"], "Converged");
+    assert!(r["objective_rel"].as_f64().unwrap() < 1e-6, "{r}");
     let tf = v["final_time"].as_f64().unwrap();
     // the cycloid takes 1.801295 s
     assert!((1.80..=1.82).contains(&tf), "final time {tf}");

@@ -22,11 +22,13 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 use clap::Parser;
+use host_tests::reference::lockstep::Capture;
 use host_tests::registry;
-use host_tests::tool::table::{LiveTable, median};
+use host_tests::tool::table::{DynObserver, LiveTable, median};
+use host_tests::tool::verify::{self, Tee};
 use host_tests::tool::{PROPAGATION_STEPS, Solved, propagate_solution};
 use serde_json::json;
-use solver_core::scvx::Hold;
+use solver_core::scvx::{Hold, Layout, NoObserver};
 
 /// Solve a committed generated problem and report.
 #[derive(Parser, Debug)]
@@ -50,6 +52,9 @@ struct Args {
     /// Write no pictures.
     #[arg(long)]
     no_pictures: bool,
+    /// Skip the comparison with the reference solver.
+    #[arg(long)]
+    no_reference: bool,
 }
 
 impl Args {
@@ -117,6 +122,7 @@ macro_rules! scvx_problem {
                     $krate::model::NODES,
                     $krate::solver::SOLVER_BYTES,
                 ),
+                &$krate::solver::LAYOUT,
             );
         }
     };
@@ -143,9 +149,10 @@ fn scvx_run<S: 'static>(
     args: &Args,
     name: &'static str,
     init: fn() -> Box<S>,
-    solve: fn(&mut S, &mut LiveTable) -> ScvxResult,
+    solve: fn(&mut S, &mut DynObserver<'_>) -> ScvxResult,
     extract: fn(&S) -> Extracted,
     sizes: (usize, usize, usize, usize),
+    layout: &'static Layout<'static, f64>,
 ) -> ExitCode {
     let (nx, nu, nodes, bytes) = sizes;
     let quiet = args.quiet;
@@ -169,18 +176,22 @@ fn scvx_run<S: 'static>(
             }
             let mut table = LiveTable::new(quiet);
             table.header();
-            let summary = solve(&mut solver, &mut table);
+            let mut capture = Capture::default();
+            let summary = solve(
+                &mut solver,
+                &mut DynObserver(&mut Tee(&mut table, &mut capture)),
+            );
             let mut times = Vec::new();
             for _ in 0..repeat {
                 let mut cold = init();
-                let mut silent = LiveTable::new(true);
                 let t = Instant::now();
-                let _ = solve(&mut cold, &mut silent);
+                let _ = solve(&mut cold, &mut DynObserver(&mut NoObserver));
                 times.push(t.elapsed().as_secs_f64());
             }
-            (summary, times, table, extract(&solver))
+            (summary, times, table, capture, extract(&solver))
         });
-    let Ok(Ok((summary, times, table, (x, u, s, foh, dynamics)))) = run.map(|h| h.join()) else {
+    let Ok(Ok((summary, times, table, capture, (x, u, s, foh, dynamics)))) = run.map(|h| h.join())
+    else {
         eprintln!("error: the solver thread failed");
         return ExitCode::FAILURE;
     };
@@ -228,7 +239,36 @@ fn scvx_run<S: 'static>(
             prop.worst_time
         );
     }
-    let verdict = reference_verdict(name, quiet);
+    let verdict = if args.no_reference {
+        serde_json::Value::Null
+    } else {
+        let solved = verify::Solved {
+            status: summary.status.as_str(),
+            iterations: summary.iterations,
+            objective: summary.objective,
+            trajectory: host_tests::reference::Trajectory {
+                x: x.clone(),
+                u: u.clone(),
+                s: s.clone(),
+            },
+        };
+        match verify::verify(&registry::source_path(name), layout, &capture, solved, None) {
+            Ok(v) => {
+                if !quiet {
+                    println!();
+                    println!(
+                        "against the reference solver (its own integrator, subproblem and Clarabel):"
+                    );
+                    print!("{}", v.text());
+                }
+                v.json()
+            }
+            Err(e) => {
+                eprintln!("error: reference comparison: {e}");
+                serde_json::Value::Null
+            }
+        }
+    };
     let mut pictures: Vec<String> = Vec::new();
     if !args.no_pictures {
         let dir = args.out_dir();
@@ -273,14 +313,6 @@ fn scvx_run<S: 'static>(
     } else {
         ExitCode::FAILURE
     }
-}
-
-/// The verdict of the comparison with the reference solver.
-fn reference_verdict(_name: &str, quiet: bool) -> serde_json::Value {
-    if !quiet {
-        println!("reference comparison    not available in this build");
-    }
-    serde_json::Value::Null
 }
 
 fn conic_problem(args: &Args) -> ExitCode {

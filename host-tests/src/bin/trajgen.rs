@@ -81,6 +81,23 @@ enum Command {
         #[arg(long)]
         out: Option<PathBuf>,
     },
+    /// Solve a problem file on the host runtime and check it in lockstep
+    /// against the reference solver (its own integrator, subproblem
+    /// assembly and Clarabel): every iteration's discretization and
+    /// subproblem solution, then an independent reference solve.
+    Verify {
+        /// Problem file (`.traj`).
+        file: PathBuf,
+        /// Compare at most this many iterations in lockstep.
+        #[arg(long)]
+        iterations: Option<usize>,
+        /// No table, no text.
+        #[arg(long)]
+        quiet: bool,
+        /// Print the verdict as one JSON object (last line).
+        #[arg(long)]
+        json: bool,
+    },
     /// Monte Carlo campaign: solve PROBLEM for randomized boundary values
     /// or parameters on all cores. PROBLEM is a registered generated crate
     /// (its compiled solver is used) or a problem file (host runtime).
@@ -135,6 +152,12 @@ fn main() -> ExitCode {
             json,
             out,
         } => solve(&file, quiet, json, out.as_deref()),
+        Command::Verify {
+            file,
+            iterations,
+            quiet,
+            json,
+        } => verify(&file, iterations, quiet, json),
         Command::Campaign {
             problem,
             samples,
@@ -418,6 +441,56 @@ fn solve(file: &Path, quiet: bool, json: bool, out: Option<&Path>) -> ExitCode {
         );
     }
     if converged {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    }
+}
+
+fn verify(file: &Path, limit: Option<usize>, quiet: bool, json: bool) -> ExitCode {
+    use host_tests::reference::lockstep::Capture;
+    use host_tests::tool::verify::{self, Tee};
+    let problem = match HostProblem::from_file(file) {
+        Ok(p) => p,
+        Err(e) => return usage_error(e),
+    };
+    let mut state = problem.initial_state();
+    let mut table = LiveTable::new(quiet);
+    table.header();
+    let mut capture = Capture::default();
+    let summary = problem.solve(&mut state, &mut Tee(&mut table, &mut capture));
+    let solved = verify::Solved {
+        status: summary.status.as_str(),
+        iterations: summary.iterations,
+        objective: summary.objective,
+        trajectory: host_tests::reference::Trajectory {
+            x: state.x.clone(),
+            u: state.u.clone(),
+            s: state.s.clone(),
+        },
+    };
+    let verdict = problem
+        .structure
+        .layout
+        .with_layout(|lay| verify::verify(file, lay, &capture, solved, limit));
+    let verdict = match verdict {
+        Ok(v) => v,
+        Err(e) => return usage_error(e),
+    };
+    if !quiet {
+        println!();
+        println!(
+            "ours (host runtime)     {} after {} iterations, objective {:.10e}",
+            summary.status.as_str(),
+            summary.iterations,
+            summary.objective
+        );
+        print!("{}", verdict.text());
+    }
+    if json {
+        println!("{}", verdict.json());
+    }
+    if verdict.passed {
         ExitCode::SUCCESS
     } else {
         ExitCode::from(1)

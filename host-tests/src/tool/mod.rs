@@ -5,6 +5,7 @@
 pub mod host;
 pub mod readme;
 pub mod table;
+pub mod verify;
 
 use crate::plots::{Block, IterationPoint, Sample, Solution};
 use crate::scvx_check::{Propagation, Trajectory, box_violation, propagate};
