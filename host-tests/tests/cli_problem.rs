@@ -40,6 +40,22 @@ fn new_writes_a_problem_that_checks_and_never_overwrites() {
         .unwrap();
     assert_eq!(again.status.code(), Some(2));
     assert_eq!(std::fs::read_to_string(&file).unwrap(), "keep");
+    // the template solves: minimum time from rest to (1, 1) with |a| <= 1
+    // per axis and a free final velocity takes sqrt(2) s
+    let solved = trajgen()
+        .args(["solve", "--quiet", "--json"])
+        .arg(&file_copy(&text, dir.path()))
+        .output()
+        .unwrap();
+    assert_eq!(
+        solved.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&solved.stdout)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&solved.stdout).unwrap();
+    let tf = v["final_time"].as_f64().unwrap();
+    assert!((tf - 2f64.sqrt()).abs() < 0.01 * 2f64.sqrt(), "{tf}");
     // the default file name is NAME.traj in the working directory
     trajgen()
         .current_dir(dir.path())
@@ -47,6 +63,13 @@ fn new_writes_a_problem_that_checks_and_never_overwrites() {
         .assert()
         .success();
     assert!(dir.path().join("skip.traj").is_file());
+}
+
+/// Writes `text` as `template.traj` in `dir`.
+fn file_copy(text: &str, dir: &Path) -> PathBuf {
+    let path = dir.join("template.traj");
+    std::fs::write(&path, text).unwrap();
+    path
 }
 
 #[test]

@@ -153,9 +153,12 @@ pub fn skeleton(name: &str) -> String {
     format!(
         "problem {name};
 
+// Minimum-time double integrator: from rest at the origin to (1, 1) with
+// |a| <= 1 per axis and a free final velocity; the optimum is sqrt(2) s.
 settings {{
     nodes: 20,
     discretization: foh,
+    cost_weight: 0.5,
 }}
 
 state p: [2] {{
