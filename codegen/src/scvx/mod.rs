@@ -401,6 +401,7 @@ fn solver_tokens(model: &Model, st: &ScvxStructure) -> TokenStream {
     let u = Literal::usize_unsuffixed;
     let (cn, cp, cm, cl, cq) = (u(d.n), u(d.p), u(d.m), u(d.l), u(d.num_soc));
     let (cnp, cna, cng, cnk, cnl) = (u(d.nnz_p), u(d.nnz_a), u(d.nnz_g), u(d.nnz_kkt), u(d.nnz_l));
+    let cnb = u(d.nb);
     let sd = &st.dims;
     let (sn, sp, sm, sl, ssoc, sbuf, scl, sjx, sju) = (
         u(sd.n),
@@ -438,6 +439,9 @@ fn solver_tokens(model: &Model, st: &ScvxStructure) -> TokenStream {
             pat.lrow_pos,
             "Positions of the row index of `L`.",
         ),
+        table("BOUND_ROW", pat.bound_row, "Eliminated bound rows of `G`."),
+        table("BOUND_COL", pat.bound_col, "Variable of each bound row."),
+        table("BOUND_NZ", pat.bound_nz, "Entry of `G` of each bound row."),
     ];
     let p_up = st.socp.p_upper.clone().unwrap_or_default();
     let sub_tables = [
@@ -562,7 +566,7 @@ fn solver_tokens(model: &Model, st: &ScvxStructure) -> TokenStream {
         /// Conic sizes of the subproblem.
         pub const CONIC_DIMS: ConicDims = ConicDims {
             n: #cn, p: #cp, m: #cm, l: #cl, num_soc: #cq,
-            nnz_p: #cnp, nnz_a: #cna, nnz_g: #cng, nnz_kkt: #cnk, nnz_l: #cnl,
+            nnz_p: #cnp, nnz_a: #cna, nnz_g: #cng, nnz_kkt: #cnk, nnz_l: #cnl, nb: #cnb,
         };
         /// Sizes of the subproblem walk.
         pub const SUB_DIMS: SubproblemDims = SubproblemDims {
@@ -577,6 +581,7 @@ fn solver_tokens(model: &Model, st: &ScvxStructure) -> TokenStream {
             p_map: &P_MAP, a_map: &A_MAP, g_map: &G_MAP, diag_map: &DIAG_MAP, soc_map: &SOC_MAP,
             l_colptr: &L_COLPTR, l_rowval: &L_ROWVAL,
             lrow_ptr: &LROW_PTR, lrow_col: &LROW_COL, lrow_pos: &LROW_POS,
+            bound_row: &BOUND_ROW, bound_col: &BOUND_COL, bound_nz: &BOUND_NZ,
         };
         /// The subproblem pattern.
         pub static PATTERN: SubproblemPattern<'static> = SubproblemPattern {
@@ -588,6 +593,7 @@ fn solver_tokens(model: &Model, st: &ScvxStructure) -> TokenStream {
                 p_map: &P_MAP, a_map: &A_MAP, g_map: &G_MAP, diag_map: &DIAG_MAP, soc_map: &SOC_MAP,
                 l_colptr: &L_COLPTR, l_rowval: &L_ROWVAL,
                 lrow_ptr: &LROW_PTR, lrow_col: &LROW_COL, lrow_pos: &LROW_POS,
+                bound_row: &BOUND_ROW, bound_col: &BOUND_COL, bound_nz: &BOUND_NZ,
             },
             p_colptr: &SUB_P_COLPTR, p_rowval: &SUB_P_ROWVAL,
             a_colptr: &SUB_A_COLPTR, a_rowval: &SUB_A_ROWVAL, a_slot: &SUB_A_SLOT,

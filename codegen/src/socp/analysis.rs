@@ -56,6 +56,9 @@ pub struct KktAnalysis {
     lrow_ptr: Vec<usize>,
     lrow_col: Vec<usize>,
     lrow_pos: Vec<usize>,
+    bound_row: Vec<usize>,
+    bound_col: Vec<usize>,
+    bound_nz: Vec<usize>,
 }
 
 /// Analyzes the KKT structure of `problem` with the AMD ordering.
@@ -98,15 +101,84 @@ fn row_index(a: &Csc) -> RowIndex {
     RowIndex { ptr, col, src }
 }
 
-/// Analyzes the KKT structure of `problem` with the given ordering.
+/// Options of [`analyze_with_options`].
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct AnalysisOptions {
+    /// Fill-reducing ordering.
+    pub ordering: Ordering,
+    /// Eliminate orthant rows of `G` with at most one entry (variable
+    /// bounds) from the factored system.
+    pub eliminate_bounds: bool,
+}
+
+impl Default for AnalysisOptions {
+    fn default() -> Self {
+        Self {
+            ordering: Ordering::Amd,
+            eliminate_bounds: true,
+        }
+    }
+}
+
+/// Analyzes the KKT structure of `problem` with the given ordering (bound
+/// rows eliminated).
 ///
 /// # Errors
-/// As [`analyze`]; a [`Ordering::Given`] that is not a permutation of
-/// `0..n+p+m` gives [`SocpError::Ordering`].
+/// As [`analyze`]; a [`Ordering::Given`] that is not a permutation of the
+/// factored natural indices gives [`SocpError::Ordering`].
 pub fn analyze_with(problem: &SocpProblem, ordering: &Ordering) -> Result<KktAnalysis, SocpError> {
+    analyze_with_options(
+        problem,
+        &AnalysisOptions {
+            ordering: ordering.clone(),
+            eliminate_bounds: true,
+        },
+    )
+}
+
+/// Analyzes the KKT structure of `problem` with the given options.
+///
+/// The factored system keeps `x`, `y` and the conic rows that are not
+/// eliminated; its natural indices are numbered compactly while building,
+/// and translated back to `[x; y; z]` numbering in the pattern.
+///
+/// # Errors
+/// As [`analyze_with`].
+pub fn analyze_with_options(
+    problem: &SocpProblem,
+    options: &AnalysisOptions,
+) -> Result<KktAnalysis, SocpError> {
     problem.check_structure()?;
     let (n, p, m, l) = (problem.n, problem.p, problem.m, problem.l);
-    let nk = n + p + m;
+    let nn = n + p + m;
+    let gt = row_index(&problem.g);
+
+    // Bound rows and the compact numbering of the factored indices.
+    let mut bound_row = Vec::new();
+    let mut bound_col = Vec::new();
+    let mut bound_nz = Vec::new();
+    let mut to_compact = vec![NO_PARENT; nn];
+    let mut to_full = Vec::with_capacity(nn);
+    for (nat, c) in to_compact.iter_mut().enumerate() {
+        if nat >= n + p && options.eliminate_bounds {
+            let i = nat - n - p;
+            let count = gt.ptr[i + 1] - gt.ptr[i];
+            if i < l && count <= 1 {
+                bound_row.push(i);
+                if count == 1 {
+                    bound_col.push(gt.col[gt.ptr[i]]);
+                    bound_nz.push(gt.src[gt.ptr[i]]);
+                } else {
+                    bound_col.push(NO_PARENT);
+                    bound_nz.push(NO_PARENT);
+                }
+                continue;
+            }
+        }
+        *c = to_full.len();
+        to_full.push(nat);
+    }
+    let nk = to_full.len();
 
     // Natural upper triangle, with the natural slot of every data entry.
     let nnz_p = problem.p_upper.as_ref().map_or(0, Csc::nnz);
@@ -114,7 +186,7 @@ pub fn analyze_with(problem: &SocpProblem, ordering: &Ordering) -> Result<KktAna
     let mut rowval = Vec::new();
     let mut p_map = vec![0usize; nnz_p];
     let mut a_map = vec![0usize; problem.a.nnz()];
-    let mut g_map = vec![0usize; problem.g.nnz()];
+    let mut g_map = vec![NO_PARENT; problem.g.nnz()];
     let mut diag_map = vec![0usize; nk];
     let mut soc_map = Vec::new();
     colptr.push(0);
@@ -148,7 +220,6 @@ pub fn analyze_with(problem: &SocpProblem, ordering: &Ordering) -> Result<KktAna
         rowval.push(n + i);
         colptr.push(rowval.len());
     }
-    let gt = row_index(&problem.g);
     // first row of the cone that each conic row belongs to (orthant rows: themselves)
     let mut cone_start = (0..m).collect::<Vec<_>>();
     let mut off = l;
@@ -159,6 +230,10 @@ pub fn analyze_with(problem: &SocpProblem, ordering: &Ordering) -> Result<KktAna
         off += q;
     }
     for i in 0..m {
+        let c = to_compact[n + p + i];
+        if c == NO_PARENT {
+            continue;
+        }
         for t in gt.ptr[i]..gt.ptr[i + 1] {
             g_map[gt.src[t]] = rowval.len();
             rowval.push(gt.col[t]);
@@ -167,18 +242,21 @@ pub fn analyze_with(problem: &SocpProblem, ordering: &Ordering) -> Result<KktAna
         // documented order of `soc_map` (column outer, row inner)
         for r in cone_start[i]..i {
             soc_map.push(rowval.len());
-            rowval.push(n + p + r);
+            rowval.push(to_compact[n + p + r]);
         }
-        diag_map[n + p + i] = rowval.len();
-        rowval.push(n + p + i);
+        diag_map[c] = rowval.len();
+        rowval.push(c);
         colptr.push(rowval.len());
     }
     let nnz_kkt = rowval.len();
 
     // Ordering.
-    let perm = match ordering {
+    let perm = match &options.ordering {
         Ordering::Natural => (0..nk).collect::<Vec<_>>(),
-        Ordering::Given(perm) => perm.clone(),
+        Ordering::Given(perm) => perm
+            .iter()
+            .map(|&i| to_compact.get(i).copied().unwrap_or(NO_PARENT))
+            .collect(),
         Ordering::Amd => {
             let control = amd::Control::default();
             let (perm, _, _) = amd::order(nk, &colptr, &rowval, &control)
@@ -235,7 +313,7 @@ pub fn analyze_with(problem: &SocpProblem, ordering: &Ordering) -> Result<KktAna
         &mut diag_map,
         &mut soc_map,
     ] {
-        for t in map.iter_mut() {
+        for t in map.iter_mut().filter(|t| **t != NO_PARENT) {
             *t = slot[*t];
         }
     }
@@ -264,6 +342,17 @@ pub fn analyze_with(problem: &SocpProblem, ordering: &Ordering) -> Result<KktAna
         }
     }
 
+    // Back to `[x; y; z]` numbering.
+    let perm = perm.iter().map(|&c| to_full[c]).collect::<Vec<_>>();
+    let iperm = to_compact
+        .iter()
+        .map(|&c| if c == NO_PARENT { NO_PARENT } else { iperm[c] })
+        .collect::<Vec<_>>();
+    let diag_map = to_compact
+        .iter()
+        .map(|&c| if c == NO_PARENT { NO_PARENT } else { diag_map[c] })
+        .collect::<Vec<_>>();
+
     let dims = ConicDims {
         n,
         p,
@@ -275,6 +364,7 @@ pub fn analyze_with(problem: &SocpProblem, ordering: &Ordering) -> Result<KktAna
         nnz_g: problem.g.nnz(),
         nnz_kkt,
         nnz_l,
+        nb: bound_row.len(),
     };
     let analysis = KktAnalysis {
         dims,
@@ -294,6 +384,9 @@ pub fn analyze_with(problem: &SocpProblem, ordering: &Ordering) -> Result<KktAna
         lrow_ptr,
         lrow_col,
         lrow_pos,
+        bound_row,
+        bound_col,
+        bound_nz,
     };
     analysis.pattern().check().map_err(SocpError::Pattern)?;
     Ok(analysis)
@@ -417,6 +510,9 @@ impl KktAnalysis {
             lrow_ptr: &self.lrow_ptr,
             lrow_col: &self.lrow_col,
             lrow_pos: &self.lrow_pos,
+            bound_row: &self.bound_row,
+            bound_col: &self.bound_col,
+            bound_nz: &self.bound_nz,
         }
     }
 
@@ -571,22 +667,40 @@ mod tests {
     #[test]
     fn random_patterns_match_dense_factorization() {
         let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+        let mut eliminated = 0;
         for case in 0..330 {
             // the last cases are larger (KKT dimensions up to about 150)
             let prob = random_problem(&mut rng, if case < 300 { 1 } else { 5 });
+            // half the cases keep every row, half eliminate the bound rows
+            let eliminate_bounds = case % 2 == 0;
             let ordering = match case % 3 {
                 0 => Ordering::Amd,
                 1 => Ordering::Natural,
                 _ => {
-                    let nk = prob.n + prob.p + prob.m;
-                    let mut perm: Vec<usize> = (0..nk).collect();
-                    for i in (1..nk).rev() {
+                    let kept = analyze_with_options(
+                        &prob,
+                        &AnalysisOptions {
+                            ordering: Ordering::Natural,
+                            eliminate_bounds,
+                        },
+                    )
+                    .unwrap();
+                    let mut perm = kept.perm.clone();
+                    for i in (1..perm.len()).rev() {
                         perm.swap(i, rng.below(i + 1));
                     }
                     Ordering::Given(perm)
                 }
             };
-            let an = analyze_with(&prob, &ordering).unwrap();
+            let an = analyze_with_options(
+                &prob,
+                &AnalysisOptions {
+                    ordering,
+                    eliminate_bounds,
+                },
+            )
+            .unwrap();
+            eliminated += an.dims().nb;
             let pat = an.pattern();
             pat.check().unwrap();
             let nk = pat.dims.kkt_dim();
@@ -622,6 +736,7 @@ mod tests {
             }
             check_maps(&prob, &an);
         }
+        assert!(eliminated > 100, "only {eliminated} bound rows in the random cases");
     }
 
     /// Every map slot holds the right (row, col) of the permuted upper triangle.
@@ -649,11 +764,21 @@ mod tests {
                 assert_eq!(pat.a_map[t], slot_of(n + prob.a.rowval[t], j));
             }
             for t in prob.g.colptr[j]..prob.g.colptr[j + 1] {
-                assert_eq!(pat.g_map[t], slot_of(n + p + prob.g.rowval[t], j));
+                let row = prob.g.rowval[t];
+                if let Some(b) = pat.bound_row.iter().position(|&r| r == row) {
+                    assert_eq!(pat.g_map[t], NO_PARENT);
+                    assert_eq!((pat.bound_col[b], pat.bound_nz[b]), (j, t));
+                } else {
+                    assert_eq!(pat.g_map[t], slot_of(n + p + row, j));
+                }
             }
         }
-        for i in 0..pat.dims.kkt_dim() {
-            assert_eq!(pat.diag_map[i], slot_of(i, i));
+        for i in 0..pat.dims.natural_dim() {
+            if pat.iperm[i] == NO_PARENT {
+                assert_eq!(pat.diag_map[i], NO_PARENT);
+            } else {
+                assert_eq!(pat.diag_map[i], slot_of(i, i));
+            }
         }
         let mut t = 0;
         let mut off = n + p + prob.l;

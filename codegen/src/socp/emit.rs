@@ -205,6 +205,7 @@ fn settings_literal(scalar: Scalar) -> Result<TokenStream, SocpError> {
                 equilibrate_max_iter: s.equilibrate_max_iter,
                 equilibrate_min_scaling: f(s.equilibrate_min_scaling),
                 equilibrate_max_scaling: f(s.equilibrate_max_scaling),
+                equilibrate_rhs: s.equilibrate_rhs,
                 static_regularization_constant: f(s.static_regularization_constant),
                 static_regularization_proportional: f(s.static_regularization_proportional),
                 dynamic_regularization_eps: f(s.dynamic_regularization_eps),
@@ -236,6 +237,7 @@ fn settings_literal(scalar: Scalar) -> Result<TokenStream, SocpError> {
         equilibrate_max_iter,
         equilibrate_min_scaling,
         equilibrate_max_scaling,
+        equilibrate_rhs,
         static_regularization_constant,
         static_regularization_proportional,
         dynamic_regularization_eps,
@@ -293,6 +295,7 @@ fn settings_literal(scalar: Scalar) -> Result<TokenStream, SocpError> {
             equilibrate_max_iter: #equilibrate_max_iter,
             equilibrate_min_scaling: #equilibrate_min_scaling,
             equilibrate_max_scaling: #equilibrate_max_scaling,
+            equilibrate_rhs: #equilibrate_rhs,
             static_regularization_constant: #static_regularization_constant,
             static_regularization_proportional: #static_regularization_proportional,
             dynamic_regularization_eps: #dynamic_regularization_eps,
@@ -400,6 +403,7 @@ pub fn emit_lib(
     let (n, m, p, l, num_soc) = (u(d.n), u(d.m), u(d.p), u(d.l), u(d.num_soc));
     let (nnz_p, nnz_a, nnz_g, nnz_kkt, nnz_l) =
         (u(d.nnz_p), u(d.nnz_a), u(d.nnz_g), u(d.nnz_kkt), u(d.nnz_l));
+    let nb = u(d.nb);
     let soc_off = u(pat.soc_map.len());
 
     let soc = usize_array(pat.soc);
@@ -418,6 +422,9 @@ pub fn emit_lib(
     let lrow_ptr = usize_array(pat.lrow_ptr);
     let lrow_col = usize_array(pat.lrow_col);
     let lrow_pos = usize_array(pat.lrow_pos);
+    let bound_row = usize_array(pat.bound_row);
+    let bound_col = usize_array(pat.bound_col);
+    let bound_nz = usize_array(pat.bound_nz);
 
     let has_p = problem.p_upper.is_some();
     let empty_p = Csc::zeros(problem.n, problem.n);
@@ -542,8 +549,13 @@ pub fn emit_lib(
         pub const NNZ_L: usize = #nnz_l;
         /// Off-diagonal entries of the cones' `W'W` blocks.
         pub const SOC_OFFDIAG: usize = #soc_off;
-        /// KKT dimension `N + P + M`.
-        pub const KKT_DIM: usize = N + P + M;
+        /// Bound rows (orthant rows with at most one entry) eliminated from
+        /// the factored system.
+        pub const NB: usize = #nb;
+        /// Natural dimension `N + P + M` of the Newton system.
+        pub const NATURAL_DIM: usize = N + P + M;
+        /// Dimension of the factored KKT system, `NATURAL_DIM - NB`.
+        pub const KKT_DIM: usize = NATURAL_DIM - NB;
         /// Whether the problem has a quadratic cost.
         pub const HAS_P: bool = #has_p;
 
@@ -559,6 +571,7 @@ pub fn emit_lib(
             nnz_g: NNZ_G,
             nnz_kkt: NNZ_KKT,
             nnz_l: NNZ_L,
+            nb: NB,
         };
         /// Floats of solver workspace.
         pub const WORKSPACE_LEN: usize = DIMS.workspace_len();
@@ -567,8 +580,9 @@ pub fn emit_lib(
         pub const SOC: [usize; NUM_SOC] = #soc;
         /// Permuted position to natural KKT index.
         pub const PERM: [usize; KKT_DIM] = #perm;
-        /// Natural KKT index to permuted position.
-        pub const IPERM: [usize; KKT_DIM] = #iperm;
+        /// Natural KKT index to permuted position ([`NO_PARENT`] for an
+        /// eliminated bound row).
+        pub const IPERM: [usize; NATURAL_DIM] = #iperm;
         /// Elimination tree ([`NO_PARENT`] at roots).
         pub const ETREE: [usize; KKT_DIM] = #etree;
         /// Column pointers of the permuted KKT upper triangle.
@@ -581,8 +595,9 @@ pub fn emit_lib(
         pub const A_MAP: [usize; NNZ_A] = #a_map;
         /// KKT slot of each stored entry of `G`.
         pub const G_MAP: [usize; NNZ_G] = #g_map;
-        /// KKT slot of each diagonal entry, by natural index.
-        pub const DIAG_MAP: [usize; KKT_DIM] = #diag_map;
+        /// KKT slot of each diagonal entry, by natural index ([`NO_PARENT`]
+        /// for an eliminated bound row).
+        pub const DIAG_MAP: [usize; NATURAL_DIM] = #diag_map;
         /// KKT slots of the off-diagonal entries of each cone block.
         pub const SOC_MAP: [usize; SOC_OFFDIAG] = #soc_map;
         /// Column pointers of `L`.
@@ -595,6 +610,12 @@ pub fn emit_lib(
         pub const LROW_COL: [usize; NNZ_L] = #lrow_col;
         /// Position in `L_ROWVAL` of each entry of the row-wise index of `L`.
         pub const LROW_POS: [usize; NNZ_L] = #lrow_pos;
+        /// Eliminated bound rows (rows of `G`).
+        pub const BOUND_ROW: [usize; NB] = #bound_row;
+        /// Variable of each bound row ([`NO_PARENT`] for an empty row).
+        pub const BOUND_COL: [usize; NB] = #bound_col;
+        /// Position in the values of `G` of each bound row's entry.
+        pub const BOUND_NZ: [usize; NB] = #bound_nz;
 
         /// Column pointers of the upper triangle of `P`.
         pub const P_COLPTR: [usize; N + 1] = #p_colptr;
@@ -644,6 +665,9 @@ pub fn emit_lib(
             lrow_ptr: &LROW_PTR,
             lrow_col: &LROW_COL,
             lrow_pos: &LROW_POS,
+            bound_row: &BOUND_ROW,
+            bound_col: &BOUND_COL,
+            bound_nz: &BOUND_NZ,
         };
 
         const fn sum(v: &[usize]) -> usize {

@@ -10,7 +10,8 @@ mod json;
 mod problem;
 
 pub use analysis::{
-    KktAnalysis, Ordering, analyze, analyze_with, elimination_tree, factor_pattern,
+    AnalysisOptions, KktAnalysis, Ordering, analyze, analyze_with, analyze_with_options,
+    elimination_tree, factor_pattern,
 };
 pub use emit::{
     CrateFile, EmitOptions, GENERATOR_VERSION, GeneratedCrate, Scalar, conic_crates_in, emit_crate,

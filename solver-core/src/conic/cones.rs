@@ -258,6 +258,32 @@ impl<'a> Cones<'a> {
         alpha.max(F::ZERO)
     }
 
+    /// True when `x + alpha d` is strictly inside the cone as computed in
+    /// floating point (the scaling update needs strictly interior points).
+    pub fn interior_after<F: Float>(&self, x: &[F], d: &[F], alpha: F) -> bool {
+        let mut ok = x
+            .iter()
+            .zip(d)
+            .take(self.l)
+            .all(|(xi, di)| *xi + alpha * *di > F::ZERO);
+        self.for_each_soc(|_, off, q| {
+            let (Some(xb), Some(db)) = (x.get(off..off + q), d.get(off..off + q)) else {
+                ok = false;
+                return;
+            };
+            let first = xb.first().copied().unwrap_or(F::ZERO)
+                + alpha * db.first().copied().unwrap_or(F::ZERO);
+            let mut rest = F::ZERO;
+            for (xi, di) in xb.iter().zip(db).skip(1) {
+                let v = *xi + alpha * *di;
+                rest += v * v;
+            }
+            let rest = rest.sqrt();
+            ok &= first > F::ZERO && (first - rest) * (first + rest) > F::ZERO;
+        });
+        ok
+    }
+
     /// Writes the blocks of `W'W` through `sink`: orthant row `i` gives
     /// `(Diag(i), w_i^2)`; a cone gives `(Diag(row), value)` for its diagonal
     /// and `(Off(t), value)` for its `t`-th strictly upper entry overall

@@ -26,6 +26,12 @@ pub(crate) struct Kkt<'p, 'w, F> {
     pub res: &'w mut [F],
     /// Refinement candidate(s), `2 nk`.
     pub corr: &'w mut [F],
+    /// `G` value of each eliminated bound row (scaled data).
+    pub bound_g: &'w mut [F],
+    /// Scaling `h = w^2` of each eliminated bound row.
+    pub bound_h: &'w mut [F],
+    /// Unregularized diagonal of `P`, by variable.
+    pub pdiag: &'w mut [F],
     /// Static regularization in force.
     pub eps: F,
 }
@@ -99,10 +105,44 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
                 .and_then(|s| self.kval.get(*s))
                 .copied()
                 .unwrap_or(F::ZERO);
+            if let Some(d) = self.pdiag.get_mut(i) {
+                *d = v;
+            }
             self.set_diag(i, v, eps);
         }
-        for i in dims.n..dims.kkt_dim() {
+        for i in dims.n..dims.natural_dim() {
             self.set_diag(i, F::ZERO, -eps);
+        }
+        for (g, &t) in self.bound_g.iter_mut().zip(self.pat.bound_nz) {
+            *g = g_vals.get(t).copied().unwrap_or(F::ZERO);
+        }
+    }
+
+    /// Writes the eliminated bound rows into the diagonal of their
+    /// variables: `P_jj + sum g^2 / h` (plus the static regularization in
+    /// the factored values).
+    fn apply_bounds(&mut self) {
+        let eps = self.eps;
+        for &j in self.pat.bound_col {
+            let v = self.pdiag.get(j).copied().unwrap_or(F::ZERO);
+            self.set_diag(j, v, eps);
+        }
+        for ((&j, g), h) in self
+            .pat
+            .bound_col
+            .iter()
+            .zip(self.bound_g.iter())
+            .zip(self.bound_h.iter())
+        {
+            let add = *g * *g / *h;
+            if let (Some(&slot), Some(&k)) = (self.pat.diag_map.get(j), self.pat.iperm.get(j)) {
+                if let Some(v) = self.kval.get_mut(slot) {
+                    *v += add;
+                }
+                if let Some(v) = self.diag_true.get_mut(k) {
+                    *v += add;
+                }
+            }
         }
     }
 
@@ -133,6 +173,11 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
                 }
             }
         });
+        for (h, &row) in self.bound_h.iter_mut().zip(pat.bound_row) {
+            let wi = w.get(row).copied().unwrap_or(F::ONE);
+            *h = wi * wi;
+        }
+        self.apply_bounds();
     }
 
     /// Sets the conic block to `-I` (initial point).
@@ -145,6 +190,51 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
         for slot in self.pat.soc_map {
             if let Some(v) = self.kval.get_mut(*slot) {
                 *v = F::ZERO;
+            }
+        }
+        for h in self.bound_h.iter_mut() {
+            *h = F::ONE;
+        }
+        self.apply_bounds();
+    }
+
+    /// Adds the eliminated rows' share to the permuted right-hand side:
+    /// `b_j += g r_i / h` for the bound row `i` on variable `j`
+    /// (`stride` 1, or 2 for interleaved pairs, `col` selecting one).
+    fn reduce_rhs(&mut self, rhs: &[F], stride: usize, col: usize) {
+        let base = self.pat.dims.n + self.pat.dims.p;
+        for (((&row, &j), g), h) in self
+            .pat
+            .bound_row
+            .iter()
+            .zip(self.pat.bound_col)
+            .zip(self.bound_g.iter())
+            .zip(self.bound_h.iter())
+        {
+            let r = rhs.get(base + row).copied().unwrap_or(F::ZERO);
+            if let Some(&k) = self.pat.iperm.get(j) {
+                if let Some(b) = self.bperm.get_mut(stride * k + col) {
+                    *b += *g * r / *h;
+                }
+            }
+        }
+    }
+
+    /// Recovers the eliminated multipliers, `z_i = (g x_j - r_i) / h`.
+    fn recover_bounds(&self, rhs: &[F], sol: &mut [F]) {
+        let base = self.pat.dims.n + self.pat.dims.p;
+        for (((&row, &j), g), h) in self
+            .pat
+            .bound_row
+            .iter()
+            .zip(self.pat.bound_col)
+            .zip(self.bound_g.iter())
+            .zip(self.bound_h.iter())
+        {
+            let r = rhs.get(base + row).copied().unwrap_or(F::ZERO);
+            let xj = sol.get(j).copied().unwrap_or(F::ZERO);
+            if let Some(z) = sol.get_mut(base + row) {
+                *z = (*g * xj - r) / *h;
             }
         }
     }
@@ -255,6 +345,8 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
             b[0] = rhs1.get(i).copied().unwrap_or(F::ZERO);
             b[1] = rhs2.get(i).copied().unwrap_or(F::ZERO);
         }
+        self.reduce_rhs(rhs1, 2, 0);
+        self.reduce_rhs(rhs2, 2, 1);
         for (x, b) in self.xperm.iter_mut().zip(self.bperm.iter()) {
             *x = *b;
         }
@@ -338,6 +430,8 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
                 *s = x[1];
             }
         }
+        self.recover_bounds(rhs1, sol1);
+        self.recover_bounds(rhs2, sol2);
     }
 
     /// Solves `K sol = rhs` (natural ordering) with iterative refinement
@@ -345,6 +439,10 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
     pub fn solve(&mut self, rhs: &[F], sol: &mut [F], refine: &Refine<F>) {
         let pat = self.pat;
         let nk = pat.dims.kkt_dim();
+        for (b, &i) in self.bperm.iter_mut().zip(pat.perm) {
+            *b = rhs.get(i).copied().unwrap_or(F::ZERO);
+        }
+        self.reduce_rhs(rhs, 1, 0);
         let (Some(bperm), Some(xperm), Some(res), Some(corr)) = (
             self.bperm.get_mut(..nk),
             self.xperm.get_mut(..nk),
@@ -353,17 +451,15 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
         ) else {
             return;
         };
-        for (b, &i) in bperm.iter_mut().zip(pat.perm) {
-            *b = rhs.get(i).copied().unwrap_or(F::ZERO);
-        }
         copy(bperm, xperm);
         ldl::solve_in_place(pat, self.lx, self.dinv, xperm);
         if refine.enable {
             let normb = norm_inf(bperm);
+            let tol = refine.abstol + refine.reltol * normb;
             Self::residual(pat, self.kval, self.diag_true, xperm, bperm, res);
             let mut norme = norm_inf(res);
             for _ in 0..refine.max_iter {
-                if !(norme > refine.abstol + refine.reltol * normb) {
+                if !(norme > tol) {
                     break;
                 }
                 let last = norme;
@@ -390,5 +486,6 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
                 *s = *x;
             }
         }
+        self.recover_bounds(rhs, sol);
     }
 }

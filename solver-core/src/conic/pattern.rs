@@ -105,12 +105,21 @@ pub struct ConicDims {
     pub nnz_kkt: usize,
     /// Stored entries of the strictly lower factor `L`.
     pub nnz_l: usize,
+    /// Orthant rows with at most one entry of `G` (variable bounds), which
+    /// are eliminated from the KKT system (see [`KktPattern`]).
+    pub nb: usize,
 }
 
 impl ConicDims {
-    /// KKT dimension `n + p + m`.
-    pub const fn kkt_dim(&self) -> usize {
+    /// Natural dimension `n + p + m` of the Newton system: `x`, `y`, `z`.
+    pub const fn natural_dim(&self) -> usize {
         self.n + self.p + self.m
+    }
+
+    /// Dimension of the factored KKT system: the natural dimension less the
+    /// eliminated bound rows.
+    pub const fn kkt_dim(&self) -> usize {
+        self.natural_dim().saturating_sub(self.nb)
     }
 
     /// Number of floats the solver needs in its workspace slice.
@@ -118,16 +127,18 @@ impl ConicDims {
         let n = self.n;
         let mt = self.p + self.m;
         let nk = self.kkt_dim();
+        let nn = self.natural_dim();
         // iterate, step, constant-rhs solution, residuals and scratch
-        let vectors = 6 * n + 10 * mt + 4 * nk;
+        let vectors = 6 * n + 10 * mt + 4 * nn;
         // scaled data copies
         let data = self.nnz_p + self.nnz_a + self.nnz_g + n + mt;
         // equilibration scalings and scratch
         let equil = 2 * n + 2 * mt;
         // cone scaling points, lambda, eta
         let cones = 2 * self.m + self.num_soc;
-        // KKT values, true diagonal, factor, pivots, and (paired) refinement vectors
-        let kkt = self.nnz_kkt + self.nnz_l + 12 * nk;
+        // KKT values, true diagonal, factor, pivots, (paired) refinement
+        // vectors, and the eliminated bounds with the diagonal of `P`
+        let kkt = self.nnz_kkt + self.nnz_l + 12 * nk + 2 * self.nb + n;
         vectors + data + equil + cones + kkt
     }
 
@@ -144,6 +155,16 @@ impl ConicDims {
 /// multipliers `y` (p) and the conic multipliers `z` (m). The factorization
 /// works in the *permuted* ordering: position `k` holds natural index
 /// `perm[k]`, and `iperm[perm[k]] == k`.
+///
+/// Bound rows (orthant rows of `G` with at most one entry, `dims.nb` of
+/// them, listed in `bound_row`) are not part of the factored system: their
+/// multiplier is eliminated, which adds `g^2 / h` to the diagonal of the
+/// bounded variable (`h` the row's scaling). Their natural indices have
+/// `iperm` and `diag_map` equal to [`NO_PARENT`], their `G` entries a
+/// `g_map` of [`NO_PARENT`]; `bound_col` and `bound_nz` give the bounded
+/// variable and the position of the entry in `G` ([`NO_PARENT`] for an
+/// empty row). `perm` has `kkt_dim()` entries, `iperm` and `diag_map`
+/// `natural_dim()`.
 ///
 /// The KKT upper triangle, in permuted ordering and CSC form, is given by
 /// `kkt_colptr`/`kkt_rowval`. The maps send every data nonzero to its slot
@@ -196,6 +217,13 @@ pub struct KktPattern<'a> {
     pub lrow_col: &'a [usize],
     /// Position in `l_rowval` of each entry in the row-wise index of `L`.
     pub lrow_pos: &'a [usize],
+    /// Eliminated bound rows (rows of `G`, increasing, all below `dims.l`).
+    pub bound_row: &'a [usize],
+    /// Variable of each bound row ([`NO_PARENT`] for an empty row).
+    pub bound_col: &'a [usize],
+    /// Position in `G`'s values of each bound row's entry ([`NO_PARENT`]
+    /// for an empty row).
+    pub bound_nz: &'a [usize],
 }
 
 impl KktPattern<'_> {
@@ -207,6 +235,10 @@ impl KktPattern<'_> {
     pub fn check(&self) -> Result<(), PatternError> {
         let d = &self.dims;
         let nk = d.kkt_dim();
+        let nn = d.natural_dim();
+        if d.nb > d.l {
+            return Err(PatternError::Length);
+        }
         let soc_rows: usize = self.soc.iter().sum();
         if self.soc.len() != d.num_soc || d.l + soc_rows != d.m || self.soc.contains(&0) {
             return Err(PatternError::Cones);
@@ -214,26 +246,50 @@ impl KktPattern<'_> {
         let soc_off: usize = self.soc.iter().map(|q| q * (q - 1) / 2).sum();
         let lens = [
             (self.perm.len(), nk),
-            (self.iperm.len(), nk),
+            (self.iperm.len(), nn),
             (self.etree.len(), nk),
             (self.kkt_colptr.len(), nk + 1),
             (self.kkt_rowval.len(), d.nnz_kkt),
             (self.p_map.len(), d.nnz_p),
             (self.a_map.len(), d.nnz_a),
             (self.g_map.len(), d.nnz_g),
-            (self.diag_map.len(), nk),
+            (self.diag_map.len(), nn),
             (self.soc_map.len(), soc_off),
             (self.l_colptr.len(), nk + 1),
             (self.l_rowval.len(), d.nnz_l),
             (self.lrow_ptr.len(), nk + 1),
             (self.lrow_col.len(), d.nnz_l),
             (self.lrow_pos.len(), d.nnz_l),
+            (self.bound_row.len(), d.nb),
+            (self.bound_col.len(), d.nb),
+            (self.bound_nz.len(), d.nb),
         ];
         if lens.iter().any(|&(a, b)| a != b) {
             return Err(PatternError::Length);
         }
         for (k, &i) in self.perm.iter().enumerate() {
             if self.iperm.get(i) != Some(&k) {
+                return Err(PatternError::Mismatch);
+            }
+        }
+        // every natural index is either factored or an eliminated bound row
+        let eliminated = self.iperm.iter().filter(|&&k| k == NO_PARENT).count();
+        if eliminated != d.nb || self.iperm.iter().any(|&k| k != NO_PARENT && k >= nk) {
+            return Err(PatternError::Mismatch);
+        }
+        let base = d.n + d.p;
+        let mut prev: Option<usize> = None;
+        for ((&row, &col), &nz) in self.bound_row.iter().zip(self.bound_col).zip(self.bound_nz) {
+            let increasing = prev.is_none_or(|p| p < row);
+            prev = Some(row);
+            let eliminated = self.iperm.get(base + row) == Some(&NO_PARENT)
+                && self.diag_map.get(base + row) == Some(&NO_PARENT);
+            let entry = if col == NO_PARENT {
+                nz == NO_PARENT
+            } else {
+                col < d.n && self.g_map.get(nz) == Some(&NO_PARENT)
+            };
+            if row >= d.l || !increasing || !eliminated || !entry {
                 return Err(PatternError::Mismatch);
             }
         }
@@ -255,15 +311,26 @@ impl KktPattern<'_> {
                 return Err(PatternError::NotUpperTriangular);
             }
         }
-        for map in [
-            self.p_map,
-            self.a_map,
-            self.g_map,
-            self.diag_map,
-            self.soc_map,
-        ] {
+        for map in [self.p_map, self.a_map, self.soc_map] {
             if map.iter().any(|&t| t >= d.nnz_kkt) {
                 return Err(PatternError::RowIndex);
+            }
+        }
+        // eliminated entries are marked, the rest point into the KKT values
+        let g_marked = self.g_map.iter().filter(|&&t| t == NO_PARENT).count();
+        let nb_entries = self.bound_nz.iter().filter(|&&t| t != NO_PARENT).count();
+        if g_marked != nb_entries {
+            return Err(PatternError::Mismatch);
+        }
+        for map in [self.g_map, self.diag_map] {
+            if map.iter().any(|&t| t != NO_PARENT && t >= d.nnz_kkt) {
+                return Err(PatternError::RowIndex);
+            }
+        }
+        for (i, (&k, &slot)) in self.iperm.iter().zip(self.diag_map).enumerate() {
+            // a factored index has its diagonal; an eliminated one has none
+            if (k == NO_PARENT) != (slot == NO_PARENT) || (k == NO_PARENT && i < base) {
+                return Err(PatternError::Mismatch);
             }
         }
         let l = CscRef {

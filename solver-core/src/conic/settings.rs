@@ -44,6 +44,11 @@ pub struct Settings<F> {
     pub equilibrate_min_scaling: F,
     /// Largest equilibration scaling factor.
     pub equilibrate_max_scaling: F,
+    /// After equilibration, scale the right-hand sides `b, h` to unit
+    /// infinity norm (and the primal variables with them). Off by default;
+    /// on in [`Settings::single_precision`], where large right-hand sides
+    /// exhaust the precision of the cone iterates.
+    pub equilibrate_rhs: bool,
     /// Static regularization added to (subtracted from) the KKT diagonal.
     pub static_regularization_constant: F,
     /// Static regularization proportional to the largest KKT diagonal entry.
@@ -86,6 +91,7 @@ impl<F: Float> Default for Settings<F> {
             equilibrate_max_iter: 10,
             equilibrate_min_scaling: f(1e-4),
             equilibrate_max_scaling: f(1e4),
+            equilibrate_rhs: false,
             static_regularization_constant: f(1e-8),
             static_regularization_proportional: F::EPSILON * F::EPSILON,
             dynamic_regularization_eps: f(1e-13),
@@ -122,6 +128,7 @@ impl<F: Float> Settings<F> {
             dynamic_regularization_delta: f(1e-4),
             iterative_refinement_reltol: f(1e-6),
             iterative_refinement_abstol: f(1e-6),
+            equilibrate_rhs: true,
             ..Self::default()
         }
     }

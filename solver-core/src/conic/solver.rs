@@ -4,10 +4,10 @@ use super::cones::Cones;
 use super::equilibrate::{Scaled, Structure, equilibrate};
 use super::kkt::{Kkt, Refine};
 use super::linalg::{
-    all_finite, axpy, copy, csc_gatxpy, csc_gaxpy, dot, fill, norm_inf_scaled, norm_inf_unscaled,
+    all_finite, axpy, copy, csc_gatxpy, csc_gaxpy, dot, fill, norm_inf, norm_inf_scaled, norm_inf_unscaled,
     scale_into, sym_gaxpy,
 };
-use super::pattern::{CscRef, KktPattern, PatternError};
+use super::pattern::{CscRef, KktPattern, NO_PARENT, PatternError};
 use super::settings::Settings;
 use crate::float::Float;
 
@@ -190,7 +190,7 @@ fn check_against_pattern<F: Float>(
         let (row, col) = if pr_ <= pc { (pr_, pc) } else { (pc, pr_) };
         match (
             pat.kkt_colptr.get(col),
-            pat.kkt_colptr.get(col + 1),
+            col.checked_add(1).and_then(|c| pat.kkt_colptr.get(c)),
             pat.kkt_rowval.get(slot),
         ) {
             (Some(&a), Some(&b), Some(&rv)) => slot >= a && slot < b && rv == row,
@@ -210,7 +210,17 @@ fn check_against_pattern<F: Float>(
             for t in w[0]..w[1] {
                 let r = *m.rowval.get(t).ok_or(PatternError::RowIndex)?;
                 let (a, b) = if transpose { (j, rows_off + r) } else { (r, j) };
-                if !slot_is(*map.get(t).ok_or(PatternError::Mismatch)?, a, b) {
+                let slot = *map.get(t).ok_or(PatternError::Mismatch)?;
+                let ok = if slot == NO_PARENT {
+                    // an eliminated bound row: the entry is the one listed for it
+                    rows_off == d.n + d.p
+                        && pat.bound_row.binary_search(&r).is_ok_and(|b| {
+                            pat.bound_col.get(b) == Some(&j) && pat.bound_nz.get(b) == Some(&t)
+                        })
+                } else {
+                    slot_is(slot, a, b)
+                };
+                if !ok {
                     return Err(PatternError::Mismatch);
                 }
             }
@@ -333,6 +343,7 @@ fn run<F: Float, O: ConicObserver<F>>(
     let (n, p, m) = (dims.n, dims.p, dims.m);
     let mt = p + m;
     let nk = dims.kkt_dim();
+    let nn = dims.natural_dim();
     let cones = Cones {
         l: dims.l,
         soc: pat.soc,
@@ -358,10 +369,10 @@ fn run<F: Float, O: ConicObserver<F>>(
     let zt2 = take(&mut rest, mt)?;
     let zt3 = take(&mut rest, mt)?;
     let dcomp = take(&mut rest, mt)?;
-    let rhs = take(&mut rest, nk)?;
-    let sol = take(&mut rest, nk)?;
-    let rhs2 = take(&mut rest, nk)?;
-    let sol2 = take(&mut rest, nk)?;
+    let rhs = take(&mut rest, nn)?;
+    let sol = take(&mut rest, nn)?;
+    let rhs2 = take(&mut rest, nn)?;
+    let sol2 = take(&mut rest, nn)?;
     let ps = take(&mut rest, dims.nnz_p)?;
     let as_ = take(&mut rest, dims.nnz_a)?;
     let gs = take(&mut rest, dims.nnz_g)?;
@@ -386,6 +397,9 @@ fn run<F: Float, O: ConicObserver<F>>(
         xperm: take(&mut rest, 2 * nk)?,
         res: take(&mut rest, 2 * nk)?,
         corr: take(&mut rest, 2 * nk)?,
+        bound_g: take(&mut rest, dims.nb)?,
+        bound_h: take(&mut rest, dims.nb)?,
+        pdiag: take(&mut rest, n)?,
         eps: zero,
     };
     let refine = Refine {
@@ -445,6 +459,28 @@ fn run<F: Float, O: ConicObserver<F>>(
         e: esc,
         c: cscale,
     } = sc;
+    let mut cscale = cscale;
+    if st.equilibrate_rhs {
+        // x = sigma x', s = sigma s' with |b', h'| = 1: exactly the scaling
+        // D <- sigma D, E <- E / sigma, c <- c / sigma of the equilibration
+        let sigma = norm_inf(bh).max(one);
+        if sigma.is_finite() && sigma > one {
+            let isigma = one / sigma;
+            for v in bh.iter_mut() {
+                *v *= isigma;
+            }
+            for v in ps.iter_mut() {
+                *v *= sigma;
+            }
+            for v in dsc.iter_mut() {
+                *v *= sigma;
+            }
+            for v in esc.iter_mut() {
+                *v *= isigma;
+            }
+            cscale *= isigma;
+        }
+    }
     let ps: &[F] = ps;
     let as_: &[F] = as_;
     let gs: &[F] = gs;
@@ -731,6 +767,17 @@ fn run<F: Float, O: ConicObserver<F>>(
                 dkappa_rhs = tau * kappa + dtau * dkappa - sigma * mu;
             } else {
                 alpha = (a * st.max_step_fraction).min(one);
+                // rounding can put a point the exact step keeps inside on the
+                // boundary (single precision, badly scaled cones): back off
+                let back = F::from_f64(0.8);
+                for _ in 0..20 {
+                    let inside = cones.interior_after(s.get(p..)?, ds.get(p..)?, alpha)
+                        && cones.interior_after(z.get(p..)?, dz.get(p..)?, alpha);
+                    if inside {
+                        break;
+                    }
+                    alpha *= back;
+                }
                 axpy(alpha, dx, x);
                 axpy(alpha, dz, z);
                 axpy(alpha, ds, s);
