@@ -39,12 +39,14 @@ macro_rules! for_each_problem {
         $m!("brachistochrone_n10", brachistochrone_n10 $(, $arg)*);
         $m!("brachistochrone_n40", brachistochrone_n40 $(, $arg)*);
         $m!("dubins_car", dubins_car $(, $arg)*);
+        $m!("los_racing", los_racing $(, $arg)*);
         $m!("obstacle_avoidance", obstacle_avoidance $(, $arg)*);
         $m!("obstacle_field", obstacle_field $(, $arg)*);
         $m!("obstacle_field_10", obstacle_field_10 $(, $arg)*);
         $m!("obstacle_field_100", obstacle_field_100 $(, $arg)*);
         $m!("powered_descent", powered_descent $(, $arg)*);
         $m!("quadrotor_racing", quadrotor_racing $(, $arg)*);
+        $m!("target_tracking", target_tracking $(, $arg)*);
         $m!("three_link_arm", three_link_arm $(, $arg)*);
     };
 }
@@ -57,12 +59,14 @@ pub const PROBLEM_NAMES: &[&str] = &[
     "brachistochrone_n10",
     "brachistochrone_n40",
     "dubins_car",
+    "los_racing",
     "obstacle_avoidance",
     "obstacle_field",
     "obstacle_field_10",
     "obstacle_field_100",
     "powered_descent",
     "quadrotor_racing",
+    "target_tracking",
     "three_link_arm",
 ];
 

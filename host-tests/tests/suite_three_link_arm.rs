@@ -90,8 +90,8 @@ fn arm_reaches_the_target_at_rest_within_its_limits() {
             (t[0] - target[0]).abs() < 1e-3 && (t[1] - target[1]).abs() < 1e-3,
             "{t:?}"
         );
-        for j in 3..6 {
-            assert!(end[j].abs() < 1e-3, "final rate {}", end[j]);
+        for rate in &end[3..6] {
+            assert!(rate.abs() < 1e-3, "final rate {rate}");
         }
         assert!(
             (end[cost] - last[cost]).abs() < 1e-3 * last[cost],
