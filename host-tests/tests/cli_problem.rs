@@ -289,3 +289,29 @@ fn committed_crate_readmes_match_a_fresh_generation() {
         );
     }
 }
+
+#[test]
+fn help_lists_every_subcommand_and_bad_arguments_exit_2() {
+    let out = trajgen().arg("--help").output().unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        text.starts_with("Embedded trajectory optimization"),
+        "{text}"
+    );
+    for sub in [
+        "new", "check", "generate", "solve", "verify", "campaign", "socp",
+    ] {
+        assert!(
+            text.lines().any(|l| l.trim_start().starts_with(sub)),
+            "`{sub}` missing from\n{text}"
+        );
+    }
+    let bad = trajgen()
+        .args(["solve", "--no-such-flag"])
+        .output()
+        .unwrap();
+    assert_eq!(bad.status.code(), Some(2));
+    let none = trajgen().output().unwrap();
+    assert_eq!(none.status.code(), Some(2));
+}

@@ -30,9 +30,10 @@ use host_tests::tool::{PROPAGATION_STEPS, Solved, propagate_solution};
 use serde_json::json;
 use solver_core::scvx::{Hold, Layout, NoObserver};
 
-/// Solve a committed generated problem and report.
+/// The main job: solve a committed generated problem with its no_std
+/// solver, check it against the reference solver and draw it.
 #[derive(Parser, Debug)]
-#[command(name = "demo", about)]
+#[command(name = "demo")]
 struct Args {
     /// Problem to solve.
     #[arg(long, default_value = "quadrotor_racing")]

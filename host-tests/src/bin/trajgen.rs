@@ -27,7 +27,7 @@ use std::time::Instant;
 
 /// Embedded trajectory optimization with code generation.
 #[derive(Parser, Debug)]
-#[command(name = "trajgen", version, about)]
+#[command(name = "trajgen", version)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
