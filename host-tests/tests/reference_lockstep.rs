@@ -5,7 +5,7 @@
 //! trajectory propagated with a high-accuracy integrator.
 
 use host_tests::reference::lockstep::{
-    Capture, GeneratedRun, Tolerances, compare_iterations, compare_runs,
+    Capture, GeneratedRun, Tolerances, compare_iterations, compare_iterations_with, compare_runs,
 };
 use host_tests::reference::problem::Integrator;
 use host_tests::reference::{self, Problem, Trajectory};
@@ -17,7 +17,8 @@ struct Plan {
     lockstep: Option<usize>,
     /// Run the independent reference solve (RK4) and compare.
     independent: bool,
-    /// Also run the reference with the adaptive integrator and report it.
+    /// Also run the reference with the adaptive integrator and report it,
+    /// and measure the RK4 truncation error in lockstep.
     adaptive: bool,
     /// A known difference between the generated solver and the reference:
     /// the independent runs are then reported, not asserted (the lockstep
@@ -63,15 +64,24 @@ fn plan(name: &str) -> Plan {
         },
         "target_tracking" => Plan {
             known: Some(
-                "the generated solver does not converge on this problem yet (iteration limit); \
-                 the reference is run and reported only",
+                "both converge, but the trust-region weight updates differ late in the solve \
+                 (the first differing record is printed), so the final objectives differ at the \
+                 1e-4 level",
             ),
             adaptive: false,
             lockstep: Some(5),
             ..full
         },
-        "los_racing" | "obstacle_field" | "obstacle_field_10" | "obstacle_field_100" => first(3),
-        "quadrotor_racing" => first(5),
+        "los_racing" | "obstacle_field_10" | "obstacle_field_100" => Plan {
+            adaptive: true,
+            ..first(3)
+        },
+        // a thousand obstacles summed in the interpreter at every evaluation
+        "obstacle_field" => first(1),
+        "quadrotor_racing" => Plan {
+            adaptive: true,
+            ..first(5)
+        },
         _ => full,
     }
 }
@@ -94,7 +104,8 @@ macro_rules! lockstep {
             let summary = solver.solve(&mut cap);
             let plan = plan(name);
             let tol = Tolerances::default();
-            let rep = compare_iterations(&pb, &LAYOUT, &cap, &tol, plan.lockstep);
+            let rep =
+                compare_iterations_with(&pb, &LAYOUT, &cap, &tol, plan.lockstep, plan.adaptive);
             let w = rep.worst;
             let mut report = format!(
                 "{name}: lockstep over {} iterations: x_prop {:.1e} Phi {:.1e} Bm {:.1e} Bp {:.1e} S {:.1e} solution {:.1e} vc {:.1e}, RK4 truncation {:.1e}; generated {} in {} iterations, objective {:.10e}",
@@ -112,6 +123,57 @@ macro_rules! lockstep {
                 summary.objective,
             );
             let mut failure = rep.first.map(|d| format!("lockstep: {d}"));
+            if plan.adaptive {
+                // the returned trajectory through the interpreted dynamics,
+                // 200 RK4 steps per interval (the solver takes 10)
+                let (x, u, s) = (solver.states(), solver.controls(), solver.dilations());
+                let traj = host_tests::scvx_check::Trajectory {
+                    nx: pb.nx,
+                    nu: pb.nu,
+                    x,
+                    u,
+                    s,
+                    foh: solver.settings.hold == solver_core::scvx::Hold::Foh,
+                };
+                let user = pb.ctcs.iter().copied().min().unwrap_or(pb.nx);
+                let prop = host_tests::scvx_check::propagate_with_ctcs(
+                    &traj,
+                    200,
+                    &pb.ctcs,
+                    |x, u, s, f| f.copy_from_slice(&pb.f(x, u, s)),
+                    |x, u| {
+                        let xs = host_tests::scvx_check::box_violation(
+                            x,
+                            &pb.state_lower,
+                            &pb.state_upper,
+                            0..user,
+                        );
+                        let us = host_tests::scvx_check::box_violation(
+                            u,
+                            &pb.control_lower,
+                            &pb.control_upper,
+                            0..pb.nu,
+                        );
+                        xs.max(us)
+                    },
+                );
+                let size = x.iter().fold(1.0f64, |a, v| a.max(v.abs()));
+                report += &format!(
+                    "; propagated: nodal defect {:.1e}, worst box violation between nodes {:.1e}, largest CTCS increment {:.1e}",
+                    prop.max_defect,
+                    prop.max_path_violation.max(0.0),
+                    prop.max_ctcs_increment
+                );
+                if summary.status.as_str() == "Converged"
+                    && failure.is_none()
+                    && (prop.max_defect > 1e-3 * size || prop.max_defect.is_nan())
+                {
+                    failure = Some(format!(
+                        "propagated nodal defect {:.3e} of the converged trajectory exceeds 1e-3 of its size {size:.3e}",
+                        prop.max_defect
+                    ));
+                }
+            }
             if plan.independent {
                 let mut pb_rk4 = pb.clone();
                 pb_rk4.settings.integrator = Integrator::Rk4 {

@@ -84,7 +84,8 @@ const E: [f64; 7] = [
     -1.0 / 40.0,
 ];
 
-const MAX_STEPS: usize = 200_000;
+/// Step attempts per interval before the integration gives up.
+const MAX_STEPS: usize = 20_000;
 
 /// Derivative of the augmented state `v` (rows `[x | Phi | Bm | Bp | S]`).
 #[allow(clippy::too_many_arguments)]

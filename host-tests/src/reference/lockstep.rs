@@ -228,6 +228,23 @@ pub fn compare_iterations(
     tol: &Tolerances,
     limit: Option<usize>,
 ) -> Report {
+    compare_iterations_with(pb, lay, cap, tol, limit, true)
+}
+
+/// As [`compare_iterations`]; `truncation` selects whether the RK4
+/// truncation error is measured against the adaptive integrator (slow for
+/// dynamics with large loops).
+///
+/// # Panics
+/// When the layout's sizes do not match the problem (a harness bug).
+pub fn compare_iterations_with(
+    pb: &Problem,
+    lay: &Layout<'_, f64>,
+    cap: &Capture,
+    tol: &Tolerances,
+    limit: Option<usize>,
+    truncation: bool,
+) -> Report {
     let (nx, nu, nn) = (pb.nx, pb.nu, pb.nodes);
     assert_eq!(
         (lay.nx, lay.nu, lay.nodes),
@@ -251,7 +268,8 @@ pub fn compare_iterations(
         .take(limit.unwrap_or(usize::MAX))
         .collect();
     for (t, snap) in taken.iter().enumerate() {
-        if (t == 0 || t + 1 == taken.len())
+        if truncation
+            && (t == 0 || t + 1 == taken.len())
             && let Ok(lin) = solver::linearize(&exact, &snap.reference)
         {
             for (k, d) in lin.intervals.iter().enumerate() {
