@@ -44,7 +44,7 @@ fn new_writes_a_problem_that_checks_and_never_overwrites() {
     // per axis and a free final velocity takes sqrt(2) s
     let solved = trajgen()
         .args(["solve", "--quiet", "--json"])
-        .arg(&file_copy(&text, dir.path()))
+        .arg(file_copy(&text, dir.path()))
         .output()
         .unwrap();
     assert_eq!(
