@@ -272,6 +272,58 @@ fn f32_variant(c: &Crate) -> Option<Crate> {
     })
 }
 
+/// Model crates whose single-precision variant runs too (one SCvx crate:
+/// each variant is a release build per part).
+const SCVX_F32_VARIANTS: [&str; 1] = ["quadrotor_racing"];
+
+/// The single-precision variant of a model crate, generated from its
+/// problem file with `trajgen generate --f32` into `target/firmware/gen`
+/// (only changed files are rewritten, so cargo rebuilds nothing when the
+/// generator output is the same).
+fn scvx_f32_variant(c: &Crate) -> Option<Crate> {
+    let traj = repo()
+        .join("generated/problems")
+        .join(format!("{}.traj", c.name));
+    if !traj.is_file() {
+        return None;
+    }
+    let name = format!("{}_f32", c.name);
+    let dir = repo().join("target/firmware/gen").join(&name);
+    let scratch = repo()
+        .join("target/firmware/gen")
+        .join(format!("{name}.new"));
+    let _ = fs::remove_dir_all(&scratch);
+    let out = Command::new(env!("CARGO_BIN_EXE_trajgen"))
+        .args(["generate", "--f32", "--out"])
+        .arg(&scratch)
+        .arg(&traj)
+        .output()
+        .expect("run trajgen");
+    assert!(
+        out.status.success(),
+        "trajgen --f32 failed for {}:\n{}",
+        c.name,
+        String::from_utf8_lossy(&out.stderr)
+    );
+    for file in ["Cargo.toml", "src/lib.rs", "src/model.rs", "src/solver.rs"] {
+        let new = fs::read_to_string(scratch.join(file)).expect("generated file");
+        // the scratch copy sits beside the variant: the same relative path
+        // to solver-core
+        if fs::read_to_string(dir.join(file)).ok().as_deref() != Some(&new) {
+            fs::create_dir_all(dir.join(file).parent().expect("parent")).expect("variant dir");
+            fs::write(dir.join(file), new).expect("variant file");
+        }
+    }
+    let _ = fs::remove_dir_all(&scratch);
+    Some(Crate {
+        name,
+        dir,
+        scalar: "f32",
+        kind: Kind::Scvx,
+        committed: false,
+    })
+}
+
 /// Committed solver crates plus the generated single-precision variants.
 fn crates() -> &'static [Crate] {
     static CRATES: OnceLock<Vec<Crate>> = OnceLock::new();
@@ -308,9 +360,13 @@ fn crates() -> &'static [Crate] {
                 kind,
                 committed: true,
             };
-            let variant = (kind == Kind::Conic && scalar == "f64")
-                .then(|| f32_variant(&c))
-                .flatten();
+            let variant = if kind == Kind::Conic && scalar == "f64" {
+                f32_variant(&c)
+            } else if scalar == "f64" && SCVX_F32_VARIANTS.contains(&c.name.as_str()) {
+                scvx_f32_variant(&c)
+            } else {
+                None
+            };
             out.push(c);
             out.extend(variant);
         }
@@ -798,10 +854,13 @@ fn firmware_runs_match_the_host_and_are_measured() {
     run_kind(Kind::Conic);
 }
 
-/// The quadrotor gate race, the problem the issue names, in every CI run.
+/// The quadrotor gate race, the problem the issue names, in every CI run,
+/// in double and in single precision.
 #[test]
 fn quadrotor_race_firmware_run_matches_the_host() {
-    run_selected(Kind::Scvx, |name| name == "quadrotor_racing");
+    run_selected(Kind::Scvx, |name| {
+        name == "quadrotor_racing" || name == "quadrotor_racing_f32"
+    });
 }
 
 /// Every model crate (about ten minutes on two cores; run with `--ignored`).
