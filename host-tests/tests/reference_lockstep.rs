@@ -374,6 +374,12 @@ fn injected_report(
 fn a_wrong_sign_in_a_state_jacobian_entry_is_named() {
     // entry 0 of the emitted df/dx is d(p_x')/dv
     let rep = injected_report(Some(0), None);
+    assert!(
+        rep.verdict()
+            .starts_with("differs from the reference: iteration 1: Phi"),
+        "{}",
+        rep.verdict()
+    );
     let d = rep.first.expect("the injected bug was not detected");
     let msg = d.to_string();
     println!("{msg}");
@@ -404,6 +410,12 @@ fn a_wrong_sign_in_a_control_jacobian_entry_is_named() {
 fn the_unmodified_model_passes_the_same_check() {
     let rep = injected_report(None, None);
     assert!(rep.first.is_none(), "{:?}", rep.first);
+    assert!(
+        rep.verdict()
+            .starts_with("agrees with the reference over 3 iterations"),
+        "{}",
+        rep.verdict()
+    );
     assert_eq!(rep.iterations.len(), 3);
 }
 

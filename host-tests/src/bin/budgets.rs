@@ -43,8 +43,8 @@ use solver_core::scvx::{NoObserver, Status};
 struct Entry {
     name: &'static str,
     bytes: usize,
-    /// (iterations, converged)
-    solve: fn() -> (usize, bool),
+    /// (iterations, converged, objective)
+    solve: fn() -> (usize, bool, f64),
     /// Wall time of one cold solve, seconds.
     timed: fn() -> f64,
     /// Child mode: build the solver, then solve `n` times on a thread with
@@ -60,7 +60,7 @@ macro_rules! entry {
             solve: || {
                 let mut s = Box::new($krate::solver::Solver::new());
                 let r = s.solve(&mut NoObserver);
-                (r.iterations, r.status == Status::Converged)
+                (r.iterations, r.status == Status::Converged, r.objective)
             },
             timed: || {
                 let mut s = Box::new($krate::solver::Solver::new());
@@ -287,6 +287,7 @@ fn main() -> ExitCode {
         return ExitCode::from(2);
     }
     let mut rows = Vec::new();
+    let mut comparison: Vec<String> = Vec::new();
     for e in selected {
         let empty = toml::Table::new();
         let lim = limits.get(e.name).unwrap_or(&empty);
@@ -327,7 +328,7 @@ fn main() -> ExitCode {
             min_stack(e.name).map(|v| v as u64),
             lim.get("max_stack_bytes"),
         );
-        let (iterations, converged) = (e.solve)();
+        let (iterations, converged, objective) = (e.solve)();
         check_int(
             &mut rows,
             e.name,
@@ -353,6 +354,28 @@ fn main() -> ExitCode {
                 }
                 let r = reference::solve(&pb, None);
                 let rt = r.wall_time.as_secs_f64();
+                comparison.push(format!(
+                    "{:<22} {:>4} {:>4} {:>18.10e} {:>18.10e} {:>9.1e} {:>10.3} {:>10.1} {:>8.4}{}",
+                    e.name,
+                    iterations,
+                    r.iterations,
+                    objective,
+                    r.objective,
+                    (objective - r.objective).abs() / r.objective.abs().max(1e-12),
+                    generated * 1e3,
+                    rt * 1e3,
+                    generated / rt,
+                    if cap.is_some() {
+                        format!(" (reference stopped after {} iterations)", r.iterations)
+                    } else if r.status != reference::Status::Converged || !converged {
+                        format!(
+                            " (generated converged: {converged}, reference {})",
+                            r.status.as_str()
+                        )
+                    } else {
+                        String::new()
+                    }
+                ));
                 match cap {
                     // per iteration when the reference runs only its first iterations
                     Some(_) => {
@@ -392,6 +415,25 @@ fn main() -> ExitCode {
             r.limit,
             if r.pass { "pass" } else { "FAIL" }
         );
+    }
+    if !comparison.is_empty() {
+        println!();
+        println!(
+            "{:<22} {:>4} {:>4} {:>18} {:>18} {:>9} {:>10} {:>10} {:>8}",
+            "generated vs reference",
+            "it",
+            "ref",
+            "objective",
+            "ref objective",
+            "rel diff",
+            "gen ms",
+            "ref ms",
+            "ratio"
+        );
+        for line in &comparison {
+            println!("{line}");
+        }
+        println!();
     }
     let failed = rows.iter().filter(|r| !r.pass).count();
     println!("{} limits checked, {} exceeded", rows.len(), failed);

@@ -190,6 +190,28 @@ pub struct Report {
 }
 
 impl Report {
+    /// One line for a user: the first divergence, or agreement with the
+    /// largest differences found.
+    pub fn verdict(&self) -> String {
+        match &self.first {
+            Some(d) => format!("differs from the reference: {d}"),
+            None => format!(
+                "agrees with the reference over {} iterations (discretization within {:.1e}, subproblem solutions within {:.1e} scaled)",
+                self.iterations.len(),
+                [
+                    self.worst.x_prop,
+                    self.worst.phi,
+                    self.worst.bm,
+                    self.worst.bp,
+                    self.worst.sd
+                ]
+                .into_iter()
+                .fold(0.0, f64::max),
+                self.worst.solution.max(self.worst.virtual_control)
+            ),
+        }
+    }
+
     fn note(&mut self, d: Divergence) {
         if self.first.is_none() {
             self.first = Some(d);
