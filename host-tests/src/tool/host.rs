@@ -323,6 +323,24 @@ impl HostProblem {
         })
     }
 
+    /// The dilated dynamics and their sparse Jacobians at the parameters
+    /// `params`, in the layout's entry order, exactly as the runtime
+    /// evaluates them; false when the sizes do not match.
+    #[allow(clippy::too_many_arguments)]
+    pub fn dynamics_jacobians(
+        &self,
+        params: &[Vec<f64>],
+        x: &[f64],
+        u: &[f64],
+        s: f64,
+        f: &mut [f64],
+        a: &mut [f64],
+        b: &mut [f64],
+        ds: &mut [f64],
+    ) -> bool {
+        Interpreted { p: self, params }.eval(x, u, s, f, a, b, ds)
+    }
+
     /// The dilated dynamics `f(x, u, s)` at the parameters `params`.
     pub fn dynamics(&self, params: &[Vec<f64>], x: &[f64], u: &[f64], s: f64, f: &mut [f64]) {
         let env = Env {
