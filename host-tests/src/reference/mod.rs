@@ -8,8 +8,10 @@
 //!   integral states, running cost as a state), i.e. the definition of the
 //!   problem both sides must solve; the constraint classes the checker
 //!   assigned;
-//! * independent: dynamics and Jacobians (the expression interpreter with
-//!   forward-mode dual numbers instead of the emitted symbolic derivatives),
+//! * independent: dynamics and Jacobians (the expression graph walked in an
+//!   evaluation order computed once, [`tape`], with the interpreter's node
+//!   arithmetic over multi-direction dual numbers, [`dual`], instead of the
+//!   emitted symbolic derivatives),
 //!   the integrator (adaptive Dormand-Prince 5(4) with relative tolerance 1e-10 on the
 //!   dense variational equations instead of fixed-step RK4 on the sparse
 //!   ones), the subproblem (its own column order, assembled as sparse
@@ -27,6 +29,7 @@ pub mod integrate;
 pub mod lockstep;
 pub mod problem;
 pub mod solver;
+pub mod tape;
 
 pub use problem::Problem;
 pub use solver::{Solution, Status, Trajectory, solve};

@@ -4,8 +4,9 @@
 use std::path::Path;
 
 use super::dual::{MultiDual, WIDTH};
+use super::tape::{Inputs, Tape};
 use codegen::problem::dag::NodeId;
-use codegen::problem::interp::{Env, eval};
+use codegen::problem::interp::Scalar;
 use codegen::problem::lower::{self, Model};
 use codegen::problem::spec::{self, FinalTime, Place};
 
@@ -193,6 +194,12 @@ pub struct Problem {
     pub control_guess: Vec<Vec<f64>>,
     /// Settings.
     pub settings: Settings,
+    /// Evaluation order of the dynamics.
+    f_tape: Tape,
+    /// `(row, count, summand)` of the loop terms added to rows of `f`.
+    loop_tapes: Vec<(usize, usize, Tape)>,
+    /// Evaluation order of each constraint map.
+    constraint_tapes: Vec<Tape>,
 }
 
 /// Reading a problem failed.
@@ -287,7 +294,20 @@ impl Problem {
             } => (Time::Free { lower, upper }, guess),
         };
         let (params, elem_sizes) = model.param_defaults();
+        let f_tape = Tape::new(&model.dag, &model.f);
+        let loop_tapes = model
+            .loops
+            .iter()
+            .map(|l| (l.row, l.count, Tape::new(&model.dag, &[l.term])))
+            .collect();
+        let constraint_tapes = constraints
+            .iter()
+            .map(|c| Tape::new(&model.dag, &c.map))
+            .collect();
         Ok(Problem {
+            f_tape,
+            loop_tapes,
+            constraint_tapes,
             name: model.name.clone(),
             nx: model.nx,
             nu: model.nu,
@@ -343,7 +363,12 @@ impl Problem {
 
     /// Dilated dynamics `f(x, u, s)`.
     pub fn f(&self, x: &[f64], u: &[f64], s: f64) -> Vec<f64> {
-        let env = Env {
+        self.eval_f(x, u, &s)
+    }
+
+    /// `f` with the loop terms, over any interpreter scalar.
+    fn eval_f<S: Scalar>(&self, x: &[S], u: &[S], s: &S) -> Vec<S> {
+        let inp = Inputs {
             x,
             u,
             s,
@@ -351,7 +376,17 @@ impl Problem {
             elem_sizes: &self.elem_sizes,
             index: 0,
         };
-        self.model.eval_f(&env)
+        let dag = &self.model.dag;
+        let mut f = self.f_tape.eval(dag, &inp);
+        for (row, count, tape) in &self.loop_tapes {
+            for i in 0..*count {
+                let t = tape.eval(dag, &Inputs { index: i, ..inp });
+                if let (Some(r), Some(t)) = (f.get_mut(*row), t.into_iter().next()) {
+                    *r = r.clone() + t;
+                }
+            }
+        }
+        f
     }
 
     /// Dilated dynamics and their dense Jacobians by forward-mode dual
@@ -374,15 +409,7 @@ impl Problem {
                 .enumerate()
                 .map(|(k, &e)| seed(nx + k, e))
                 .collect();
-            let env = Env {
-                x: &xd,
-                u: &ud,
-                s: seed(nx + nu, s),
-                params: &self.params,
-                elem_sizes: &self.elem_sizes,
-                index: 0,
-            };
-            let r = self.model.eval_f(&env);
+            let r = self.eval_f(&xd, &ud, &seed(nx + nu, s));
             for (i, d) in r.iter().enumerate().take(nx) {
                 out.f[i] = d.re;
                 for v in base..(base + WIDTH).min(nv) {
@@ -424,15 +451,16 @@ impl Problem {
                 .enumerate()
                 .map(|(k, &e)| seed(nx + k, e))
                 .collect();
-            let env = Env {
+            let one = MultiDual::constant(1.0);
+            let inp = Inputs {
                 x: &xd,
                 u: &ud,
-                s: MultiDual::constant(1.0),
+                s: &one,
                 params: &self.params,
                 elem_sizes: &self.elem_sizes,
                 index: elem,
             };
-            let r = eval(&self.model.dag, &c.map, &env);
+            let r = self.constraint_tapes[ci].eval(&self.model.dag, &inp);
             for (row, d) in r.iter().enumerate().take(rows) {
                 val[row] = d.re;
                 for v in base..(base + WIDTH).min(nv) {
