@@ -15,7 +15,7 @@ use host_tests::scvx_check::{
 };
 use obstacle_avoidance::model::{self, NU, NX, Params};
 use obstacle_avoidance::solver::Solver;
-use solver_core::scvx::{Hold, Status};
+use solver_core::scvx::{Hold, NoObserver, Status};
 
 const PEER_TF: f64 = 1.50569;
 
@@ -171,5 +171,75 @@ fn the_peer_allowance_admits_deeper_grazes() {
         let prop = propagate(&s, |x| zones(&p, x));
         eprintln!("{sum:?}\n{prop:?}");
         assert!(prop.max_path_violation > 1e-3, "{prop:?}");
+    });
+}
+
+/// A re-solve from the converged flight takes at most two iterations.
+#[test]
+#[ignore = "fails: from its own converged flight the loop stalls at a virtual control of 1.4e-8 \
+            (tolerance 1e-8) with steps of 1e-15 and the initial trust-region weight, until the \
+            iteration limit"]
+fn warm_start_takes_at_most_two_iterations() {
+    big_stack(|| {
+        let mut s = Box::new(Solver::new());
+        let first = s.solve(&mut IterationLog::default());
+        assert_eq!(first.status, Status::Converged);
+        let again = s.solve(&mut IterationLog::default());
+        eprintln!("{first:?}\n{again:?}");
+        assert_eq!(again.status, Status::Converged);
+        assert!(again.iterations <= 2, "{again:?}");
+    });
+}
+
+/// Runtime parameters: with the middle zone moved onto the converged
+/// flight's path (no regeneration), a solve from the description's guess
+/// stays out of the moved zone.
+#[test]
+#[ignore = "fails: reports Converged with the flight 3e-2 inside the moved zone, because the final \
+            check accepts a CTCS increment up to tol_defect (1e-4) instead of twice ctcs_tolerance; \
+            an absolute check passes this (26 iterations, 6.6e-4) but keeps los_racing and \
+            three_link_arm from converging"]
+fn a_moved_zone_is_avoided_without_regeneration() {
+    big_stack(|| {
+        let mut s = Box::new(Solver::new());
+        assert_eq!(s.solve(&mut NoObserver).status, Status::Converged);
+        // the middle zone moves to where the flight passed at node 2
+        let x2 = s.state(2).unwrap();
+        let moved = [x2[0], x2[1], x2[2]];
+        let p = s.params;
+        assert!(inside(&moved, &p.centers[1], &p.shapes[1]) < 0.0);
+        s.params.centers[1] = moved;
+        let p = s.params;
+        assert!(
+            zones(&p, s.state(2).unwrap()) > 0.5,
+            "the old flight is inside"
+        );
+        s.reset_guess();
+        let sum = s.solve(&mut IterationLog::default());
+        eprintln!("{sum:?}");
+        assert_eq!(sum.status, Status::Converged);
+        let prop = propagate(&s, |x| zones(&p, x));
+        eprintln!("{prop:?}");
+        assert!(prop.max_defect < 1e-5, "{prop:?}");
+        assert!(prop.max_path_violation <= 1e-3, "{prop:?}");
+    });
+}
+
+/// Invalid runtime input is a status, never a panic: a NaN zone center, an
+/// infinite initial state, a negative weight.
+#[test]
+fn invalid_input_is_a_status() {
+    big_stack(|| {
+        let mut s = Box::new(Solver::new());
+        s.params.shapes[2][1][1] = f64::NAN;
+        assert_eq!(s.solve(&mut NoObserver).status, Status::InvalidInput);
+        let mut s = Box::new(Solver::new());
+        let mut x0 = [0.0; NX];
+        x0[0] = f64::INFINITY;
+        s.set_initial_state(&x0);
+        assert_eq!(s.solve(&mut NoObserver).status, Status::InvalidInput);
+        let mut s = Box::new(Solver::new());
+        s.settings.virtual_control_weight = -1.0;
+        assert_eq!(s.solve(&mut NoObserver).status, Status::InvalidInput);
     });
 }
