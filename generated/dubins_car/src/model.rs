@@ -90,7 +90,7 @@ pub const SETTINGS: Settings = Settings {
     trust_region_weight: 0.1,
     virtual_control_weight: 1.0,
     virtual_buffer_weight: 1.0,
-    cost_weight: 0.01,
+    cost_weight: 10.0,
     tol_trust_region: 0.0001,
     tol_virtual_control: 1e-8,
     tol_virtual_buffer: 0.0001,

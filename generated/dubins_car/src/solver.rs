@@ -613,6 +613,13 @@ impl Model<Real> for Eval<'_> {
 /// Default tolerance on the largest scaled nonlinear defect of a
 /// converged trajectory.
 pub const TOL_DEFECT: Real = 1e-4;
+/// Smallest virtual-control tolerance (scaled 1-norm) when `Real`
+/// is single precision, where the conic subproblems are solved to
+/// about 1e-4.
+pub const TOL_VIRTUAL_CONTROL_SINGLE: Real = 1e-4;
+/// `Real` is single precision: the defaults switch to the conic
+/// solver's single-precision settings.
+const SINGLE: bool = core::mem::size_of::<Real>() == 4;
 /// The settings of the model description as SCvx settings.
 pub fn default_settings() -> scvx::Settings<Real> {
     let s = model::SETTINGS;
@@ -628,14 +635,22 @@ pub fn default_settings() -> scvx::Settings<Real> {
         virtual_buffer_weight: s.virtual_buffer_weight,
         cost_weight: s.cost_weight,
         tol_trust_region: s.tol_trust_region,
-        tol_virtual_control: s.tol_virtual_control,
+        tol_virtual_control: if SINGLE {
+            s.tol_virtual_control.max(TOL_VIRTUAL_CONTROL_SINGLE)
+        } else {
+            s.tol_virtual_control
+        },
         tol_virtual_buffer: s.tol_virtual_buffer,
         tol_defect: TOL_DEFECT,
         ctcs_tolerance: s.ctcs_tolerance,
         trust_region_factor: s.trust_region_factor,
         max_weight_scaling: s.max_weight_scaling,
         adaptive: true,
-        conic: ::solver_core::conic::Settings::default(),
+        conic: if SINGLE {
+            ::solver_core::conic::Settings::single_precision()
+        } else {
+            ::solver_core::conic::Settings::default()
+        },
     }
 }
 /// The SCvx solver with all of its storage ([`SOLVER_BYTES`] bytes;
