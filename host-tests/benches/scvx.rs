@@ -99,16 +99,11 @@ fn main() {
             let mut c = Criterion::default().configure_from_args();
             let mut reports = Vec::new();
             let (race, mut qs) = measure!("quadrotor_racing", quadrotor_racing, |_| {});
-            let (brach, _) = measure!("brachistochrone", brachistochrone, |s| {
-                s.settings.trust_region_weight = 1e-3;
-            });
+            let (brach, _) = measure!("brachistochrone", brachistochrone, |_| {});
             let (rocket, _) = measure!("powered_descent", powered_descent, |s| {
                 s.settings.tol_defect = 1.0;
             });
-            let (avoid, _) = measure!("obstacle_avoidance", obstacle_avoidance, |s| {
-                s.settings.ctcs_tolerance = 1e-8;
-                s.settings.substeps = 40;
-            });
+            let (avoid, _) = measure!("obstacle_avoidance", obstacle_avoidance, |_| {});
             c.bench_function("scvx/quadrotor_racing cold start", |b| {
                 b.iter(|| {
                     qs.reset_guess();
