@@ -6,6 +6,7 @@
 
 use host_tests::reference::lockstep::{
     Capture, GeneratedRun, Tolerances, compare_iterations, compare_iterations_with, compare_runs,
+    same_problem,
 };
 use host_tests::reference::problem::Integrator;
 use host_tests::reference::{self, Problem, Trajectory};
@@ -100,6 +101,9 @@ macro_rules! lockstep {
             use $krate::solver::{LAYOUT, Solver};
             let pb = Problem::from_file(&source_path(name)).expect("problem");
             let mut solver = Box::new(Solver::new());
+            if let Err(e) = same_problem(&pb, &LAYOUT, &solver.settings) {
+                return (format!("{name}: {e}"), Some(e));
+            }
             let mut cap = Capture::default();
             let summary = solver.solve(&mut cap);
             let plan = plan(name);
@@ -514,4 +518,19 @@ fn multi_dual_jacobians_match_num_dual() {
             }
         }
     }
+}
+
+#[test]
+fn a_crate_out_of_date_with_its_description_is_named() {
+    let solver = Box::new(brachistochrone::solver::Solver::new());
+    let lay = brachistochrone::solver::LAYOUT;
+    let mut pb = Problem::from_file(&source_path("brachistochrone")).expect("problem");
+    assert_eq!(same_problem(&pb, &lay, &solver.settings), Ok(()));
+    pb.settings.cost_weight *= 2.0;
+    let e = same_problem(&pb, &lay, &solver.settings).expect_err("a changed weight");
+    assert!(e.contains("cost weight"), "{e}");
+    pb.settings.cost_weight /= 2.0;
+    pb.state_upper[0] = Some(11.0);
+    let e = same_problem(&pb, &lay, &solver.settings).expect_err("a changed bound");
+    assert!(e.contains("state bounds"), "{e}");
 }

@@ -37,12 +37,15 @@
 //!   from the dynamics rows, which mix a handful of O(1) scaled entries, and
 //!   gets ten times that bound.
 //! * Final trajectory of two independent solves (the reference with the
-//!   same RK4 discretization), [`Tolerances::trajectory`] = 1e-4 scaled,
-//!   objective [`Tolerances::objective`] = 1e-5 relative: both loops stop
-//!   when the squared scaled step is below `tol_trust_region` (1e-4), so
-//!   the returned iterates are not the exact local solution, and the
-//!   subproblem errors above accumulate over the iterations; measured
-//!   differences are 1e-9 to 2e-6 where both follow the same path.
+//!   same RK4 discretization), [`Tolerances::trajectory`] = 5e-3 scaled: the
+//!   returned iterate is the last subproblem solution, accurate to the
+//!   solution bound above, which reaches a few 1e-3 as the adapted weight
+//!   falls to `w0 / max_weight_scaling` (measured 1e-5 to 2e-3). The
+//!   objective is the sharper measure: [`Tolerances::objective`] = 1e-5
+//!   relative, since both loops stop when the squared scaled step is below
+//!   `tol_trust_region` (1e-4), so the returned iterates are not the exact
+//!   local solution, and the subproblem errors accumulate over the
+//!   iterations; measured 1e-9 to 2e-6 where both follow the same path.
 
 use solver_core::scvx::{IterationRecord, Layout, Observer, SubproblemRecord};
 
@@ -117,7 +120,7 @@ impl Default for Tolerances {
             solution: 1e-6,
             conic_gap: 1e-8,
             conic_gap_reduced: 5e-5,
-            trajectory: 1e-4,
+            trajectory: 5e-3,
             objective: 1e-5,
         }
     }
@@ -462,6 +465,84 @@ pub fn compare_iterations_with(
         rep.iterations.push(errs);
     }
     rep
+}
+
+/// Checks that a generated crate's layout and settings describe the same
+/// problem as `pb` (sizes, bounds, boundary values, dilation and time
+/// bounds, objective, weights and tolerances), so that a crate left behind
+/// by an edit of its `.traj` file is named as such instead of showing up as
+/// a numerical difference.
+///
+/// # Errors
+/// The first field that differs.
+pub fn same_problem(
+    pb: &Problem,
+    lay: &Layout<'_, f64>,
+    settings: &solver_core::scvx::Settings<f64>,
+) -> Result<(), String> {
+    let st = &pb.settings;
+    let checks: [(&str, bool); 14] = [
+        (
+            "sizes",
+            (lay.nx, lay.nu, lay.nodes) == (pb.nx, pb.nu, pb.nodes),
+        ),
+        (
+            "state bounds",
+            lay.state_lower == pb.state_lower.as_slice()
+                && lay.state_upper == pb.state_upper.as_slice(),
+        ),
+        (
+            "control bounds",
+            lay.control_lower == pb.control_lower.as_slice()
+                && lay.control_upper == pb.control_upper.as_slice(),
+        ),
+        ("initial state", lay.initial == pb.initial.as_slice()),
+        ("final state", lay.final_ == pb.final_.as_slice()),
+        ("dilation bounds", lay.dilation == pb.dilation),
+        (
+            "objective",
+            lay.objective_time == pb.objective_time
+                && lay.objective_final == pb.objective_final.as_slice(),
+        ),
+        ("CTCS states", lay.ctcs == pb.ctcs.as_slice()),
+        (
+            "trust-region weight",
+            settings.trust_region_weight == st.trust_region_weight,
+        ),
+        (
+            "virtual-control weight",
+            settings.virtual_control_weight == st.virtual_control_weight,
+        ),
+        (
+            "virtual-buffer weight",
+            settings.virtual_buffer_weight == st.virtual_buffer_weight,
+        ),
+        ("cost weight", settings.cost_weight == st.cost_weight),
+        (
+            "tolerances",
+            (
+                settings.tol_trust_region,
+                settings.tol_virtual_control,
+                settings.tol_virtual_buffer,
+                settings.ctcs_tolerance,
+            ) == (
+                st.tol_trust_region,
+                st.tol_virtual_control,
+                st.tol_virtual_buffer,
+                st.ctcs_tolerance,
+            ),
+        ),
+        (
+            "iteration limit and substeps",
+            (settings.max_iterations, settings.substeps) == (st.max_iterations, st.substeps),
+        ),
+    ];
+    match checks.iter().find(|(_, ok)| !ok) {
+        Some((what, _)) => Err(format!(
+            "the generated crate and its problem description differ in: {what} (regenerate the crate)"
+        )),
+        None => Ok(()),
+    }
 }
 
 /// The generated side of an independent-run comparison.
