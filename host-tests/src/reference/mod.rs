@@ -12,9 +12,11 @@
 //!   evaluation order computed once, [`tape`], with the interpreter's node
 //!   arithmetic over multi-direction dual numbers, [`dual`], instead of the
 //!   emitted symbolic derivatives),
-//!   the integrator (adaptive Dormand-Prince 5(4) with relative tolerance 1e-10 on the
-//!   dense variational equations instead of fixed-step RK4 on the sparse
-//!   ones), the subproblem (its own column order, assembled as sparse
+//!   the integrators on the dense variational equations (adaptive
+//!   Dormand-Prince 5(4) at relative tolerance 1e-10, close to the exact
+//!   flow, and an own fixed-step RK4 with the generated crate's substeps,
+//!   the same method implemented independently, which the lockstep
+//!   comparison holds to rounding), the subproblem (its own column order, assembled as sparse
 //!   triplets, solved by Clarabel instead of the static-pattern
 //!   interior-point solver), the SCvx loop (written from the algorithm's
 //!   statement, see [`solver`]).
