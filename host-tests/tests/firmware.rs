@@ -473,7 +473,7 @@ fn in_process(name: &str) -> Option<Vec<String>> {
             }
         };
     }
-    registry!(powered_descent_socp)
+    registry!(powered_descent_socp, linear_mpc)
 }
 
 /// Decodes the `x I BITS`, `u I BITS` and `objective BITS` lines as floats.
