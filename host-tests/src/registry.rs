@@ -44,6 +44,7 @@ macro_rules! for_each_problem {
         $m!("obstacle_field", obstacle_field $(, $arg)*);
         $m!("obstacle_field_10", obstacle_field_10 $(, $arg)*);
         $m!("obstacle_field_100", obstacle_field_100 $(, $arg)*);
+        $m!("parking", parking $(, $arg)*);
         $m!("powered_descent", powered_descent $(, $arg)*);
         $m!("quadrotor_racing", quadrotor_racing $(, $arg)*);
         $m!("target_tracking", target_tracking $(, $arg)*);
@@ -64,6 +65,7 @@ pub const PROBLEM_NAMES: &[&str] = &[
     "obstacle_field",
     "obstacle_field_10",
     "obstacle_field_100",
+    "parking",
     "powered_descent",
     "quadrotor_racing",
     "target_tracking",
