@@ -1,8 +1,8 @@
 //! Host-side verification harness: reference solvers built on Clarabel,
 //! problem families, and helpers shared by the test suites and benchmarks.
 
-pub mod clarabel_ref;
 pub mod campaign;
+pub mod clarabel_ref;
 pub mod compare;
 pub mod conic_checks;
 pub mod families;

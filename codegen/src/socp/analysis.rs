@@ -350,7 +350,13 @@ pub fn analyze_with_options(
         .collect::<Vec<_>>();
     let diag_map = to_compact
         .iter()
-        .map(|&c| if c == NO_PARENT { NO_PARENT } else { diag_map[c] })
+        .map(|&c| {
+            if c == NO_PARENT {
+                NO_PARENT
+            } else {
+                diag_map[c]
+            }
+        })
         .collect::<Vec<_>>();
 
     let dims = ConicDims {
@@ -736,7 +742,10 @@ mod tests {
             }
             check_maps(&prob, &an);
         }
-        assert!(eliminated > 100, "only {eliminated} bound rows in the random cases");
+        assert!(
+            eliminated > 100,
+            "only {eliminated} bound rows in the random cases"
+        );
     }
 
     /// Every map slot holds the right (row, col) of the permuted upper triangle.

@@ -4,8 +4,8 @@ use super::cones::Cones;
 use super::equilibrate::{Scaled, Structure, equilibrate};
 use super::kkt::{Kkt, Refine};
 use super::linalg::{
-    all_finite, axpy, copy, csc_gatxpy, csc_gaxpy, dot, fill, norm_inf, norm_inf_scaled, norm_inf_unscaled,
-    scale_into, sym_gaxpy,
+    all_finite, axpy, copy, csc_gatxpy, csc_gaxpy, dot, fill, norm_inf, norm_inf_scaled,
+    norm_inf_unscaled, scale_into, sym_gaxpy,
 };
 use super::pattern::{CscRef, KktPattern, NO_PARENT, PatternError};
 use super::settings::Settings;
