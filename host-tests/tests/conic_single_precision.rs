@@ -82,12 +82,12 @@ fn primal_residual(p: &SocpProblem, x: &[f32], s: &[f32]) -> f64 {
     let x: Vec<f64> = x.iter().map(|&v| f64::from(v)).collect();
     let mut ax = vec![0.0; p.p];
     let mut gx = vec![0.0; p.m];
-    for j in 0..p.n {
+    for (j, xj) in x.iter().enumerate() {
         for t in p.a.colptr[j]..p.a.colptr[j + 1] {
-            ax[p.a.rowval[t]] += p.a.nzval[t] * x[j];
+            ax[p.a.rowval[t]] += p.a.nzval[t] * xj;
         }
         for t in p.g.colptr[j]..p.g.colptr[j + 1] {
-            gx[p.g.rowval[t]] += p.g.nzval[t] * x[j];
+            gx[p.g.rowval[t]] += p.g.nzval[t] * xj;
         }
     }
     let scale = 1.0 + p.b.iter().chain(&p.h).fold(0.0f64, |m, v| m.max(v.abs()));

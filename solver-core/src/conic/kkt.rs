@@ -212,10 +212,13 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
             .zip(self.bound_h.iter())
         {
             let r = rhs.get(base + row).copied().unwrap_or(F::ZERO);
-            if let Some(&k) = self.pat.iperm.get(j) {
-                if let Some(b) = self.bperm.get_mut(stride * k + col) {
-                    *b += *g * r / *h;
-                }
+            if let Some(b) = self
+                .pat
+                .iperm
+                .get(j)
+                .and_then(|&k| self.bperm.get_mut(stride * k + col))
+            {
+                *b += *g * r / *h;
             }
         }
     }
