@@ -4,7 +4,7 @@
 //! with every disc of the car clear of the parked cars and above the curb
 //! between the nodes.
 
-use host_tests::scvx_check::{IterationLog, Trajectory, big_stack, propagate};
+use host_tests::scvx_check::{IterationLog, Trajectory, big_stack, box_violation, propagate};
 use parking::model::{self, NU, NX};
 use parking::solver::Solver;
 use solver_core::scvx::{Hold, NoObserver, Status};
@@ -22,11 +22,13 @@ fn bicycle(x: &[f64], u: &[f64], s: f64, f: &mut [f64]) {
     f[3] = s * u[0];
 }
 
-/// Worst of the keep-out and curb constraints (positive: violated).
+/// Worst of the keep-out, curb and state-box constraints (positive:
+/// violated).
 fn path(x: &[f64], p: &model::Params) -> f64 {
     let rear = [x[0], x[1]];
     let front = [x[0] + WHEELBASE * x[2].cos(), x[1] + WHEELBASE * x[2].sin()];
-    let mut worst = (p.curb - rear[1]).max(p.curb - front[1]);
+    let boxes = box_violation(x, &model::STATE_LOWER, &model::STATE_UPPER, 0..4);
+    let mut worst = (p.curb - rear[1]).max(p.curb - front[1]).max(boxes);
     for o in &p.obstacles {
         for c in [rear, front] {
             let d = ((c[0] - o[0]).powi(2) + (c[1] - o[1]).powi(2)).sqrt();
