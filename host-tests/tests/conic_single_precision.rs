@@ -9,7 +9,7 @@
 //! (`equilibrate_rhs`), the powered-descent problems (|b| = 1.5e3 in SI
 //! units) end in `NumericalError`.
 
-use codegen::socp::{SocpProblem, analyze};
+use codegen::socp::{AnalysisOptions, SocpProblem, analyze_with_options};
 use host_tests::{clarabel_ref, families};
 use solver_core::conic::{self, CscRef, Info, NoObserver, Problem, Settings, SolutionMut, Status};
 
@@ -20,7 +20,11 @@ struct Single {
 }
 
 fn solve_f32(p: &SocpProblem) -> Single {
-    let an = analyze(p).expect("analysis");
+    let options = AnalysisOptions {
+        eliminate_bounds: true,
+        ..AnalysisOptions::default()
+    };
+    let an = analyze_with_options(p, &options).expect("analysis");
     let pat = an.pattern();
     let f = |v: &[f64]| v.iter().map(|&x| x as f32).collect::<Vec<f32>>();
     let pu = p.p_upper.as_ref();

@@ -112,16 +112,21 @@ pub struct AnalysisOptions {
 }
 
 impl Default for AnalysisOptions {
+    /// AMD, every row kept: eliminating bound rows divides by their scaling
+    /// `h`, which loses accuracy as bounds become active, so a conic crate
+    /// solved to tight tolerances (1e-10 on the MPC problems) ends
+    /// `AlmostSolved`. The SCvx subproblems, solved at the default
+    /// tolerances, eliminate them.
     fn default() -> Self {
         Self {
             ordering: Ordering::Amd,
-            eliminate_bounds: true,
+            eliminate_bounds: false,
         }
     }
 }
 
-/// Analyzes the KKT structure of `problem` with the given ordering (bound
-/// rows eliminated).
+/// Analyzes the KKT structure of `problem` with the given ordering (every
+/// row kept).
 ///
 /// # Errors
 /// As [`analyze`]; a [`Ordering::Given`] that is not a permutation of the
@@ -131,7 +136,7 @@ pub fn analyze_with(problem: &SocpProblem, ordering: &Ordering) -> Result<KktAna
         problem,
         &AnalysisOptions {
             ordering: ordering.clone(),
-            eliminate_bounds: true,
+            eliminate_bounds: false,
         },
     )
 }
