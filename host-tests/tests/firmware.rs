@@ -893,10 +893,16 @@ fn panic_never(kind: Kind, select: impl Fn(&str) -> bool) {
             &PARTS[1]
         };
         let mut result = build(&case, part.name, "nopanic", &["panic-never"]).map(|_| part.name);
-        if let (Err(err), Some(board)) = (&result, part.board)
+        // a crate too large for the part is linked on the whole QEMU board,
+        // an f32 crate too large for the M4 on the M7 part: panic-freedom is
+        // a property of the link, not of the memory size
+        let fallback = part
+            .board
+            .or_else(|| (c.scalar != "f64").then_some(PARTS[0].name));
+        if let (Err(err), Some(other)) = (&result, fallback)
             && overflow_message(err).is_some()
         {
-            result = build(&case, board, "nopanic", &["panic-never"]).map(|_| board);
+            result = build(&case, other, "nopanic", &["panic-never"]).map(|_| other);
         }
         checked += 1;
         match result {

@@ -12,9 +12,7 @@
 use crate::problem::emit::{dynamics_parts, jacobian};
 use crate::problem::lower::Model;
 use crate::problem::spec::{Class as SClass, FinalTime, Form as SForm, Norm, Place};
-use crate::socp::{
-    AnalysisOptions, Csc, KktAnalysis, SocpProblem, analyze_with_options, index_array,
-};
+use crate::socp::{Csc, KktAnalysis, SocpProblem, analyze, index_array};
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 use solver_core::scvx::{
@@ -349,12 +347,7 @@ impl ScvxStructure {
             g,
             h: vec![0.0; dims.m],
         };
-        // bound rows (state, control and slack boxes) leave the factored system
-        let options = AnalysisOptions {
-            eliminate_bounds: true,
-            ..AnalysisOptions::default()
-        };
-        let analysis = analyze_with_options(&socp, &options).map_err(|e| e.to_string())?;
+        let analysis = analyze(&socp).map_err(|e| e.to_string())?;
         Ok(ScvxStructure {
             layout,
             dims,

@@ -113,10 +113,9 @@ pub struct AnalysisOptions {
 
 impl Default for AnalysisOptions {
     /// AMD, every row kept: eliminating bound rows divides by their scaling
-    /// `h`, which loses accuracy as bounds become active, so a conic crate
-    /// solved to tight tolerances (1e-10 on the MPC problems) ends
-    /// `AlmostSolved`. The SCvx subproblems, solved at the default
-    /// tolerances, eliminate them.
+    /// `h`, which loses accuracy as bounds become active (the MPC crate
+    /// solved to 1e-10 ends `AlmostSolved`, the rocket's SCvx subproblem in
+    /// `NumericalError`).
     fn default() -> Self {
         Self {
             ordering: Ordering::Amd,

@@ -138,7 +138,8 @@ impl ConicDims {
         let cones = 2 * self.m + self.num_soc;
         // KKT values, true diagonal, factor, pivots, (paired) refinement
         // vectors, and the eliminated bounds with the diagonal of `P`
-        let kkt = self.nnz_kkt + self.nnz_l + 12 * nk + 2 * self.nb + n;
+        let bounds = if self.nb > 0 { 2 * self.nb + n } else { 0 };
+        let kkt = self.nnz_kkt + self.nnz_l + 12 * nk + bounds;
         vectors + data + equil + cones + kkt
     }
 

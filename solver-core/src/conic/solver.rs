@@ -399,7 +399,7 @@ fn run<F: Float, O: ConicObserver<F>>(
         corr: take(&mut rest, 2 * nk)?,
         bound_g: take(&mut rest, dims.nb)?,
         bound_h: take(&mut rest, dims.nb)?,
-        pdiag: take(&mut rest, n)?,
+        pdiag: take(&mut rest, if dims.nb > 0 { n } else { 0 })?,
         eps: zero,
     };
     let refine = Refine {
