@@ -722,8 +722,13 @@ fn solver_tokens(model: &Model, st: &ScvxStructure) -> TokenStream {
                 trust_region_factor: s.trust_region_factor,
                 max_weight_scaling: s.max_weight_scaling,
                 adaptive: true,
+                // the subproblem is already scaled from the bounds: no
+                // right-hand-side scaling on top (in f32 it stalls the race)
                 conic: if SINGLE {
-                    ::solver_core::conic::Settings::single_precision()
+                    ::solver_core::conic::Settings {
+                        equilibrate_rhs: false,
+                        ..::solver_core::conic::Settings::single_precision()
+                    }
                 } else {
                     ::solver_core::conic::Settings::default()
                 },

@@ -733,7 +733,10 @@ pub fn default_settings() -> scvx::Settings<Real> {
         max_weight_scaling: s.max_weight_scaling,
         adaptive: true,
         conic: if SINGLE {
-            ::solver_core::conic::Settings::single_precision()
+            ::solver_core::conic::Settings {
+                equilibrate_rhs: false,
+                ..::solver_core::conic::Settings::single_precision()
+            }
         } else {
             ::solver_core::conic::Settings::default()
         },
