@@ -9,6 +9,9 @@
 //! * [`scvx`]: the penalized-trust-region successive convexification loop
 //!   over a static subproblem layout, solving each subproblem with
 //!   [`conic`].
+//! * [`polynomial`]: minimum-snap / minimum-jerk piecewise polynomials
+//!   (closed form, corridor QP, time allocation) and the quadrotor's
+//!   differential-flatness map.
 //! * [`float`]: the scalar abstraction (`f64` or `f32`, elementary functions
 //!   from `libm`).
 //!
@@ -22,6 +25,7 @@
 pub mod conic;
 pub mod discretize;
 pub mod float;
+pub mod polynomial;
 pub mod scvx;
 
 pub use float::Float;
