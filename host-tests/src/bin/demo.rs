@@ -56,6 +56,11 @@ struct Args {
     /// Skip the comparison with the reference solver.
     #[arg(long)]
     no_reference: bool,
+    /// Initial guess of the quadrotor race: `straight` (the problem
+    /// description's keyframes) or `flatness` (minimum snap through the
+    /// gates mapped through differential flatness).
+    #[arg(long, default_value = "straight")]
+    guess: host_tests::flat_guess::Guess,
 }
 
 impl Args {
@@ -74,10 +79,17 @@ impl Args {
 macro_rules! scvx_problem {
     ($name:literal, $krate:ident, $args:ident) => {
         if $args.problem == $name {
+            let guess = $args.guess;
             return scvx_run::<$krate::solver::Solver>(
                 &$args,
                 $name,
-                || Box::new($krate::solver::Solver::new()),
+                move || {
+                    let mut s = Box::new($krate::solver::Solver::new());
+                    if let Err(e) = host_tests::flat_guess::apply_to(&mut *s, guess) {
+                        eprintln!("warning: flatness guess not applied: {e:?}");
+                    }
+                    s
+                },
                 |s, o| {
                     let r = s.solve(o);
                     ScvxResult {
@@ -149,7 +161,7 @@ type Extracted = (Vec<f64>, Vec<f64>, Vec<f64>, bool, DynFn);
 fn scvx_run<S: 'static>(
     args: &Args,
     name: &'static str,
-    init: fn() -> Box<S>,
+    init: impl Fn() -> Box<S> + Send + 'static,
     solve: fn(&mut S, &mut DynObserver<'_>) -> ScvxResult,
     extract: fn(&S) -> Extracted,
     sizes: (usize, usize, usize, usize),
@@ -389,6 +401,10 @@ fn conic_problem(args: &Args) -> ExitCode {
 
 fn main() -> ExitCode {
     let args = Args::parse();
+    if args.guess == host_tests::flat_guess::Guess::Flatness && args.problem != "quadrotor_racing" {
+        eprintln!("error: --guess flatness is for the quadrotor race only");
+        return ExitCode::from(2);
+    }
     host_tests::for_each_problem!(scvx_problem, args);
     match args.problem.as_str() {
         "powered_descent_socp" => conic_problem(&args),
