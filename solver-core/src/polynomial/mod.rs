@@ -27,6 +27,7 @@
 pub mod basis;
 pub mod closed_form;
 pub mod flatness;
+pub mod time_alloc;
 
 mod piecewise;
 
