@@ -13,11 +13,9 @@ fn rocket_lands_with_the_path_constraints_holding_between_nodes() {
     std::thread::Builder::new()
         .stack_size(64 << 20)
         .spawn(|| {
+            // the file's settings: its path constraints are dimensionless,
+            // so the default tolerances hold for the CTCS states too
             let mut s = Box::new(Solver::new());
-            // the CTCS state integrates squared thrust excess in N^2 s, so
-            // its defect is measured in those units: 1 N^2 s over an
-            // interval of ~8 s is an excess of ~0.3 N on a 13 kN bound
-            s.settings.tol_defect = 1.0;
             let sum = s.solve(&mut NoObserver);
             eprintln!("{sum:?}");
             assert_eq!(sum.status, Status::Converged);
@@ -62,11 +60,15 @@ fn rocket_lands_with_the_path_constraints_holding_between_nodes() {
             for i in 0..6 {
                 assert!(prop.final_state[i].abs() < 1e-4, "{prop:?}");
             }
-            // the largest nodal defect is that of the CTCS state (N^2 s)
-            assert!(prop.max_defect < 1.0, "{prop:?}");
+            // nodal defects (position in m, speed in m/s, mass in kg, the
+            // CTCS states dimensionless) within the integration error
+            assert!(prop.max_defect < 1e-2, "{prop:?}");
+            // the converged solution needs few iterations from the guess
+            assert!(sum.iterations <= 50, "{sum:?}");
             // between the nodes, thrust magnitude, pointing and glide slope
-            // hold to 1e-4 of their scale
-            assert!(prop.max_path_violation < 1e-4, "{prop:?}");
+            // hold to 1e-3 of their scale (the CTCS allowance of 1e-6 per
+            // interval of ~7 s admits about 4e-4)
+            assert!(prop.max_path_violation < 1e-3, "{prop:?}");
         })
         .unwrap()
         .join()

@@ -40,6 +40,30 @@ pub fn path_violation(model: &Model, x: &[f64], u: &[f64]) -> f64 {
     xs.max(us)
 }
 
+/// Worst violation of the path constraints folded into the CTCS states of
+/// `model`: each such state integrates `sum max(0, g)^2` over its group, so
+/// the square root of its undilated rate is the 2-norm of the group's
+/// violations (the violation itself for a group of one constraint, zero
+/// where every constraint holds). `rate(x, u, f)` writes the undilated
+/// dynamics into `f`.
+pub fn ctcs_violation(
+    model: &Model,
+    x: &[f64],
+    u: &[f64],
+    rate: impl Fn(&[f64], &[f64], &mut [f64]),
+    scratch: &mut [f64],
+) -> f64 {
+    if model.ctcs.is_empty() {
+        return 0.0;
+    }
+    rate(x, u, scratch);
+    model
+        .ctcs
+        .iter()
+        .filter_map(|&(_, i)| scratch.get(i))
+        .fold(0.0, |m: f64, &r| m.max(r.max(0.0).sqrt()))
+}
+
 /// Propagates the solution with [`PROPAGATION_STEPS`] RK4 steps per interval
 /// of `dynamics(x, u, s, f)` and collects what the pictures show; `rows` are
 /// the iterations of the solve.
@@ -63,8 +87,16 @@ pub fn propagate_solution(
     let seen: RefCell<Vec<Sample>> = RefCell::new(Vec::new());
     let counter = RefCell::new(0usize);
     let keep_every = (PROPAGATION_STEPS / SAMPLES_PER_INTERVAL).max(1);
+    let dynamics = &dynamics;
+    let rates = RefCell::new(vec![0.0; nx]);
     let prop = propagate(&traj, PROPAGATION_STEPS, dynamics, |x, u| {
-        let g = path_violation(model, x, u);
+        let g = path_violation(model, x, u).max(ctcs_violation(
+            model,
+            x,
+            u,
+            |x, u, f| dynamics(x, u, 1.0, f),
+            &mut rates.borrow_mut(),
+        ));
         let mut c = counter.borrow_mut();
         let within = *c % (PROPAGATION_STEPS + 1);
         if within.is_multiple_of(keep_every) || within == PROPAGATION_STEPS {
