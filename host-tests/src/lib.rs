@@ -12,5 +12,6 @@ pub mod mpc;
 pub mod plots;
 pub mod reference;
 pub mod registry;
+pub mod robust;
 pub mod scvx_check;
 pub mod tool;

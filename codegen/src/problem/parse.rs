@@ -339,7 +339,27 @@ fn parse_dims(input: ParseStream) -> syn::Result<Vec<usize>> {
     Ok(dims)
 }
 
+/// Most elements one declared shape may hold (an array counts all of its
+/// entries); a larger size is a located error, not an allocation failure.
+pub const MAX_SHAPE_ELEMENTS: usize = 100_000;
+
 fn parse_shape(input: ParseStream) -> syn::Result<ShapeAst> {
+    let shape = parse_shape_unchecked(input)?;
+    let elements = shape
+        .dims
+        .iter()
+        .chain(shape.array.iter())
+        .try_fold(1usize, |acc, &d| acc.checked_mul(d));
+    match elements {
+        Some(n) if n <= MAX_SHAPE_ELEMENTS => Ok(shape),
+        _ => Err(syn::Error::new(
+            shape.span,
+            format!("a shape of more than {MAX_SHAPE_ELEMENTS} elements is not supported"),
+        )),
+    }
+}
+
+fn parse_shape_unchecked(input: ParseStream) -> syn::Result<ShapeAst> {
     let span = input.span();
     let content;
     bracketed!(content in input);

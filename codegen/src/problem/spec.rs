@@ -1153,6 +1153,20 @@ impl Checker {
             "eye" | "zeros" | "ones" => {
                 arity(1, self)?;
                 let n = self.const_index(&args[0], ctx)?;
+                let elements = if name == "eye" {
+                    n.checked_mul(n)
+                } else {
+                    Some(n)
+                };
+                if elements.is_none_or(|k| k > crate::problem::parse::MAX_SHAPE_ELEMENTS) {
+                    return self.fail(
+                        args[0].span,
+                        format!(
+                            "`{name}` of more than {} elements is not supported",
+                            crate::problem::parse::MAX_SHAPE_ELEMENTS
+                        ),
+                    );
+                }
                 let (z, o) = (self.konst(0.0), self.konst(1.0));
                 Ok(match name.as_str() {
                     "eye" => Value {
@@ -1274,6 +1288,10 @@ impl Checker {
     }
 }
 
+/// Most state and control values over all nodes (nodes times the elements
+/// per node) a description may declare.
+pub const MAX_NODE_VALUES: usize = 1_000_000;
+
 /// Checks a parsed problem; returns every error found.
 pub fn check(problem: &ast::Problem) -> Result<Spec, Vec<Diagnostic>> {
     let mut c = Checker {
@@ -1351,6 +1369,25 @@ pub fn check(problem: &ast::Problem) -> Result<Spec, Vec<Diagnostic>> {
             }
             _ => {}
         }
+    }
+    // guesses and bounds are stored per node: bound their total size
+    let per_node: usize = c
+        .states
+        .iter()
+        .chain(&c.controls)
+        .map(|v| v.shape.len())
+        .sum();
+    if let Some((_, _, name, _)) = var_items.first()
+        && per_node.saturating_mul(c.settings.nodes) > MAX_NODE_VALUES
+    {
+        c.err(
+            name.span(),
+            format!(
+                "{} nodes of {per_node} state and control elements exceed {MAX_NODE_VALUES} values",
+                c.settings.nodes
+            ),
+        );
+        return Err(c.errors);
     }
     let mut objective = Vec::new();
     for (kind, idx, name, fields) in var_items {
