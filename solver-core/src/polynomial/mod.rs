@@ -27,6 +27,7 @@
 pub mod basis;
 pub mod closed_form;
 pub mod flatness;
+pub mod qp;
 pub mod time_alloc;
 
 mod piecewise;
@@ -54,9 +55,11 @@ pub enum PolyError {
     /// The collective thrust vanishes or the heading is undefined (the body
     /// z axis is parallel to the yaw direction).
     Singularity,
-    /// A caller buffer is too short; the value is the length needed (0 when
-    /// unknown).
+    /// The index buffer is too short; the value is the length needed (call
+    /// again with at least that many entries).
     Storage(usize),
+    /// The float buffer is too short; the value is the length needed.
+    FloatStorage(usize),
     /// The conic solver did not return a solution.
     Conic(crate::conic::Status),
 }
