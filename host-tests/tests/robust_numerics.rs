@@ -578,3 +578,48 @@ fn scvx_absurd_guess_brachistochrone() {
 fn scvx_absurd_guess_dubins_car() {
     absurd_guess!(dubins_car, 1e3, 1e-3);
 }
+
+// ---------------------------------------------------------------------------
+// Known weaknesses (solver-core), kept as failing tests
+
+#[test]
+#[ignore = "solver-core: an infeasibility at the feasibility tolerance (sum x = -1e-8 over x >= 0; \
+            ||x|| <= t, t <= 1 - 1e-8, x1 = 1) ends NumericalError after 87 and 107 iterations \
+            where Clarabel certifies PrimalInfeasible in 14 and 25"]
+fn infeasible_at_the_tolerance() {
+    both("sum x = -1e-8", &simplex(-1e-8), Status::PrimalInfeasible);
+    both(
+        "ball radius 1 - 1e-8",
+        &tight_ball(1.0 - 1e-8),
+        Status::PrimalInfeasible,
+    );
+}
+
+#[test]
+#[ignore = "solver-core: minimize -x over 0 <= x <= 1e10 returns Solved at x = 9.998125e9, a \
+            relative gap of 1.9e-4 to the optimum -1e10 (tol_gap_rel is 1e-8; at 1e8 and 1e12 \
+            the answer is right); Clarabel stops at MaxIterations"]
+fn far_bound_1e10_is_solved_to_the_tolerance() {
+    let far = SocpProblem {
+        n: 1,
+        m: 2,
+        p: 0,
+        l: 2,
+        q: vec![],
+        p_upper: None,
+        c: vec![-1.0],
+        a: Csc::zeros(0, 1),
+        b: vec![],
+        g: Csc::from_dense(2, 1, &[1.0, -1.0]),
+        h: vec![1e10, 0.0],
+    };
+    let c = compare::solve_both(&far).expect("valid structure");
+    println!("far bound 1e10: {}", c.summary());
+    assert!(
+        !c.ours.info.status.is_solved() || relative_gap(c.ours.info.objective, -1e10) <= 1e-6,
+        "{:?} {:.2e} from the optimum: {}",
+        c.ours.info.status,
+        relative_gap(c.ours.info.objective, -1e10),
+        c.summary()
+    );
+}
