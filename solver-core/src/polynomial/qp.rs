@@ -372,7 +372,8 @@ pub struct CorridorDims {
 
 impl CorridorDims {
     /// Sizes for `segments` segments of `coeffs` coefficients in `dim`
-    /// axes, `samples` corridor samples per segment (0: no corridor).
+    /// axes, `samples` corridor samples per segment (0: no corridor);
+    /// `coeffs` is meant to be even and at least 2.
     pub fn new(segments: usize, coeffs: usize, dim: usize, samples: usize) -> Self {
         let d = coeffs / 2;
         let rows = rows_per_axis(segments, d);
@@ -407,7 +408,8 @@ impl CorridorDims {
 }
 
 fn rows_per_axis(segments: usize, d: usize) -> usize {
-    2 * segments + segments.saturating_sub(1) * (d - 1) + 2 * (d - 1)
+    let f = d.saturating_sub(1);
+    2 * segments + segments.saturating_sub(1) * f + 2 * f
 }
 
 /// The entries of column `k` of segment `i` in one axis' block of `A`, in
@@ -422,9 +424,11 @@ fn a_column<F: Float>(
     emit: &mut impl FnMut(usize, F),
 ) {
     let s = segments;
-    let cont_row = |w: usize, j: usize| 2 * s + w * (d - 1) + (j - 1);
-    let sd = 2 * s + s.saturating_sub(1) * (d - 1);
-    let ed = sd + (d - 1);
+    let f = d.saturating_sub(1);
+    // j >= 1 at every use
+    let cont_row = |w: usize, j: usize| 2 * s + w * f + j.saturating_sub(1);
+    let sd = 2 * s + s.saturating_sub(1) * f;
+    let ed = sd + f;
     // (h / T)^j for the left (index 0) and right (index 1) segment of the
     // continuity at waypoint w + 1
     let ratio =
