@@ -23,6 +23,23 @@
 //!
 //! No heap: sizes are const generics or caller slices; bad data gives a
 //! [`PolyError`], never a panic.
+//!
+//! ```
+//! use solver_core::polynomial::{
+//!     Basis, ClosedFormWorkspace, PiecewisePolynomial, solve_closed_form,
+//! };
+//! // minimum snap through three waypoints in the plane, at rest at both ends
+//! let basis = Basis::<f64, 8>::new()?;
+//! let mut work = ClosedFormWorkspace::<f64, 2, 8, 2>::new();
+//! let mut path = PiecewisePolynomial::new();
+//! let waypoints = [[0.0, 0.0], [1.0, 2.0], [3.0, 0.0]];
+//! let rest = [[0.0; 2]; 3]; // velocity, acceleration, jerk
+//! let cost = solve_closed_form(&basis, &[1.0, 2.0], &waypoints, &rest, &rest, &mut work, &mut path)?;
+//! assert!(cost > 0.0);
+//! let p = path.evaluate(1.0, 0)?; // at the middle waypoint
+//! assert!((p[0] - 1.0).abs() < 1e-12 && (p[1] - 2.0).abs() < 1e-12);
+//! # Ok::<(), solver_core::polynomial::PolyError>(())
+//! ```
 
 pub mod basis;
 pub mod closed_form;
