@@ -195,10 +195,10 @@ fn warm_start_takes_at_most_two_iterations() {
 /// flight's path (no regeneration), a solve from the description's guess
 /// stays out of the moved zone.
 #[test]
-#[ignore = "fails: reports Converged with the flight 3e-2 inside the moved zone, because the final \
-            check accepts a CTCS increment up to tol_defect (1e-4) instead of twice ctcs_tolerance; \
-            an absolute check passes this (26 iterations, 6.6e-4) but keeps los_racing and \
-            three_link_arm from converging"]
+#[ignore = "fails: reports Converged (22 iterations) with the flight 6.5e-3 inside the moved zone: \
+            the final check accepts nonlinear CTCS increments up to 1000 allowances (1e-6); with 100 \
+            it reaches 2.4e-3, with 10 (the allowance itself) los_racing and three_link_arm stop at \
+            the iteration limit"]
 fn a_moved_zone_is_avoided_without_regeneration() {
     big_stack(|| {
         let mut s = Box::new(Solver::new());

@@ -15,11 +15,16 @@
 //!   clamped to `max_weight_scaling` around the initial weight;
 //! * converged when a subproblem's step, virtual control and buffers are
 //!   below their tolerances and the next linearization finds the largest
-//!   scaled nonlinear defect below `tol_defect`, no nonlinear CTCS
-//!   increment above twice its allowance and the nonconvex violation below
+//!   scaled nonlinear defect below `tol_defect`, every nonlinear CTCS
+//!   increment within twice its allowance plus `tol_defect` (scaled) and
+//!   within [`CTCS_SLACK`] allowances, and the nonconvex violation below
 //!   the buffer tolerance; otherwise the best-merit iterate is returned.
 
 use std::time::{Duration, Instant};
+
+/// Largest multiple of its allowance a nonlinear CTCS increment may reach
+/// at convergence (the runtime's rule).
+pub const CTCS_SLACK: f64 = 1000.0;
 
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
@@ -804,7 +809,11 @@ pub fn infeasibility(pb: &Problem, lin: &Linearization, r: &Trajectory) -> Infea
     for &i in &pb.ctcs {
         for (k, d) in lin.intervals.iter().enumerate() {
             let inc = d.xprop[i] - r.x[k * nx + i];
-            out.ctcs_excess = out.ctcs_excess.max(inc - 2.0 * eps);
+            // accepted: within twice the allowance plus the defect
+            // tolerance (scaled), and within CTCS_SLACK allowances
+            let over_defect = (inc - 2.0 * eps) / sc.x[i].0 - pb.settings.tol_defect;
+            let over_slack = inc - CTCS_SLACK * eps;
+            out.ctcs_excess = out.ctcs_excess.max(over_defect.max(over_slack));
         }
     }
     for inst in &lin.instances {

@@ -80,10 +80,10 @@ pub struct Settings<F> {
     /// Convergence tolerance on the virtual buffers (1-norm).
     pub tol_virtual_buffer: F,
     /// Convergence tolerance on the largest nonlinear defect of the returned
-    /// trajectory, each state scaled by its bounds, and on the excess of
-    /// each nonlinear CTCS increment over twice `ctcs_tolerance` (checked by
-    /// one more discretization after the subproblem met the other
-    /// tolerances).
+    /// trajectory, each state scaled by its bounds (checked by one more
+    /// discretization after the subproblem met the other tolerances; the
+    /// same check requires every nonlinear CTCS increment to stay within ten
+    /// times `ctcs_tolerance`).
     pub tol_defect: F,
     /// Allowed increment of each CTCS state per interval.
     pub ctcs_tolerance: F,

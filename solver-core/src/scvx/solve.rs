@@ -480,16 +480,23 @@ fn linearize<F: Float, M: Model<F>>(
     true
 }
 
+/// How many times its allowance a nonlinear CTCS increment may reach at
+/// convergence: the subproblem holds the linearized increment to the
+/// allowance, the linearization error of the last step adds to it.
+const CTCS_SLACK: f64 = 1000.0;
+
 /// Scaled 1-norm of the nonlinear defects, the buffer-type violation of
 /// the nonconvex constraints, the largest scaled defect and the largest
-/// scaled excess of a nonlinear CTCS increment over twice its allowance
-/// `eps`, from the current linearization.
+/// excess of a nonlinear CTCS increment over what convergence accepts
+/// (positive: not accepted) for the allowance `eps` and the defect
+/// tolerance `tol`, from the current linearization.
 fn infeasibility<F: Float>(
     lay: &Layout<'_, F>,
     st: &Structure<'_>,
     x: &[F],
     p: &Parts<'_, F>,
     eps: F,
+    tol: F,
 ) -> (F, F, F, F) {
     let (nx, w, rl) = (lay.nx, st.width(), st.result_len());
     let mut defect = F::ZERO;
@@ -503,13 +510,16 @@ fn infeasibility<F: Float>(
             defect_max = defect_max.max(ds);
         }
     }
-    // the nonlinear increments of the CTCS states may exceed their
-    // allowance only by the allowance itself
+    // the nonlinear increments of the CTCS states may exceed twice their
+    // allowance by the defect tolerance (scaled) and reach at most
+    // `CTCS_SLACK` allowances
     for &i in lay.ctcs {
         for k in 0..lay.intervals() {
             let inc = at(p.disc, k * rl + i * w) - at(x, k * nx + i);
             let scale = p.sx.get(i).copied().unwrap_or(F::ONE);
-            ctcs_excess = ctcs_excess.max((inc - eps - eps) / scale);
+            let over_defect = (inc - eps - eps) / scale - tol;
+            let over_slack = inc - F::from_f64(CTCS_SLACK) * eps;
+            ctcs_excess = ctcs_excess.max(over_defect.max(over_slack));
         }
     }
     let mut viol = F::ZERO;
@@ -754,11 +764,17 @@ pub fn solve<F: Float, M: Model<F>, O: Observer<F>>(
             status = Status::EvaluationFailure;
             break;
         }
-        let (defect, viol, defect_max, ctcs_excess) =
-            infeasibility(lay, &st, x, &p, settings.ctcs_tolerance);
+        let (defect, viol, defect_max, ctcs_excess) = infeasibility(
+            lay,
+            &st,
+            x,
+            &p,
+            settings.ctcs_tolerance,
+            settings.tol_defect,
+        );
         if pending
             && defect_max <= settings.tol_defect
-            && ctcs_excess <= settings.tol_defect
+            && !(ctcs_excess > F::ZERO)
             && viol <= settings.tol_virtual_buffer
         {
             observer.on_phase(Phase::Done);
