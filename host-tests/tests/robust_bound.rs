@@ -36,7 +36,7 @@
 //! below measures whether they matter: every observed solve must stay
 //! below the bound evaluated at its own iteration counts.
 //!
-//! CI runs [`bound_holds_for_dubins_car`] (seven short callgrind runs).
+//! CI runs [`bound_holds_for_dubins_car`] (eight callgrind runs, about 10 s).
 //! The full table (every generated problem, the README figures) is
 //!
 //! ```text
@@ -493,9 +493,9 @@ fn report(problem: &str, units: &Units, observed: &[Observed]) {
     }
 }
 
-/// The CI check: the unit costs of the Dubins car, its default, absurd-
-/// guess and unreachable-target solves below the bound at their own
-/// iteration counts and below the worst-case bound.
+/// The CI check: the unit costs of the Dubins car, and its default and
+/// absurd-guess solves below the bound at their own iteration counts and
+/// below the worst-case bound.
 #[test]
 fn bound_holds_for_dubins_car() {
     let units = scvx_units("dubins_car");
@@ -507,7 +507,7 @@ fn bound_holds_for_dubins_car() {
 /// The full table: every generated problem's unit costs, worst-case bound
 /// and observed solves (the README's reliability figures).
 #[test]
-#[ignore = "about 10 minutes of callgrind runs; the README's figures"]
+#[ignore = "about 40 minutes of callgrind runs (ROBUST_BOUND_PROBLEMS=a,b selects problems); the README's figures"]
 fn worst_case_table() {
     let only = std::env::var("ROBUST_BOUND_PROBLEMS").ok();
     let wanted = |name: &str| {
@@ -519,10 +519,14 @@ fn worst_case_table() {
             continue;
         }
         let units = scvx_units(name);
-        let modes: &[&str] = if name == "quadrotor_racing" {
-            &["default"]
-        } else {
-            &["default", "absurd", "far"]
+        // the unreachable target runs to the SCvx limit: only on the small
+        // problems; the three largest (6-8 G instructions cold) cold only
+        let modes: &[&'static str] = match name {
+            "brachistochrone" | "brachistochrone_n10" | "brachistochrone_n40" | "dubins_car" => {
+                &["default", "absurd", "far"]
+            }
+            "los_racing" | "powered_descent" | "quadrotor_racing" => &["default"],
+            _ => &["default", "absurd"],
         };
         let observed = observe(name, &units, modes);
         report(name, &units, &observed);
