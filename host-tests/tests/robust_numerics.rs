@@ -623,3 +623,20 @@ fn far_bound_1e10_is_solved_to_the_tolerance() {
         c.summary()
     );
 }
+
+#[test]
+#[ignore = "SCvx (parking): from the absurd guess the first subproblem is PrimalInfeasible \
+            (SubproblemFailure(PrimalInfeasible) after 1 iteration; Converged in 24 from its own \
+            guess): a constraint kept exactly in the subproblem cannot be met from that \
+            linearization, and no buffer or fallback absorbs it"]
+fn scvx_absurd_guess_parking() {
+    absurd_guess!(parking, 1e3, 1e-3);
+}
+
+#[test]
+#[ignore = "SCvx (target_tracking): from the absurd guess the first subproblem is \
+            PrimalInfeasible (SubproblemFailure(PrimalInfeasible) after 1 iteration; Converged \
+            in 21 from its own guess), as for parking"]
+fn scvx_absurd_guess_target_tracking() {
+    absurd_guess!(target_tracking, 1e3, 1e-3);
+}
