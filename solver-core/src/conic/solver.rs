@@ -713,8 +713,28 @@ fn run<F: Float, O: ConicObserver<F>>(
                 kkt.solve_pair(rhs, rhs2, sol, sol2, &refine);
                 copy(sol2.get(..n)?, x1);
                 copy(sol2.get(n..)?, z1);
-                tau_den = kappa / tau - dot(qs, x1) - dot(bh, z1) + xpx / (tau * tau)
-                    - (dot(px, x1) + dot(px, x1)) / tau;
+                let terms = [
+                    kappa / tau,
+                    -dot(qs, x1),
+                    -dot(bh, z1),
+                    xpx / (tau * tau),
+                    -(dot(px, x1) + dot(px, x1)) / tau,
+                ];
+                tau_den = terms.iter().fold(zero, |a, t| a + *t);
+                let size = terms.iter().fold(zero, |a, t| a + t.abs());
+                if !(tau_den > zero) && tau_den.abs() <= F::EPSILON.sqrt() * size {
+                    // near the optimum the terms above cancel to rounding;
+                    // the same value in the form the KKT system makes
+                    // positive: kappa / tau + |W z1|^2 + (x1 - x/tau)' P (x1 - x/tau)
+                    let wz = zt3.get_mut(p..)?;
+                    cones.mul_w(w, eta, z1.get(p..)?, wz, false);
+                    let wz2 = dot(wz, wz);
+                    copy(x1, dx);
+                    axpy(-one / tau, x, dx);
+                    fill(xt, zero);
+                    pmul(dx, xt);
+                    tau_den = kappa / tau + wz2 + dot(dx, xt);
+                }
                 if !(tau_den > zero) || !tau_den.is_finite() {
                     break;
                 }
