@@ -239,7 +239,6 @@ fn generated_crates_build_for_bare_metal() {
 /// The single-precision crate solves its default data on the host, to the
 /// single-precision tolerances, near the double-precision optimum.
 #[test]
-#[ignore = "the f32 solve of the PDG default data ends in NumericalError after 10 iterations (solver-core single-precision robustness)"]
 fn single_precision_crate_solves() {
     let root = workspace_root();
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string());
