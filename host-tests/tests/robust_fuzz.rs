@@ -43,6 +43,7 @@ const CONIC_MPC_CASES: u32 = 600;
 const CONIC_PDG_CASES: u32 = 1000;
 const SCVX_DUBINS_CASES: u32 = 400;
 const SCVX_BRACHISTOCHRONE_CASES: u32 = 150;
+const SCVX_RACE_CASES: u32 = 1;
 
 /// Conic iteration limit of the JSON target's solves.
 const JSON_SOLVE_MAX_ITER: usize = 40;
@@ -589,14 +590,19 @@ fn guess_edit(finite: bool) -> impl Strategy<Value = GuessEdit> {
 /// Edits of parameters, initial state, final state and guess; in about
 /// half of the cases every value is finite.
 fn scvx_input() -> impl Strategy<Value = (VectorEdit, VectorEdit, VectorEdit, GuessEdit)> {
-    prop::bool::weighted(0.5).prop_flat_map(|finite| {
-        (
-            state_edit(finite),
-            state_edit(finite),
-            state_edit(finite),
-            guess_edit(finite),
-        )
-    })
+    prop::bool::weighted(0.5).prop_flat_map(scvx_input_with)
+}
+
+/// [`scvx_input`] with finite values only, or with non-finite ones allowed.
+fn scvx_input_with(
+    finite: bool,
+) -> impl Strategy<Value = (VectorEdit, VectorEdit, VectorEdit, GuessEdit)> {
+    (
+        state_edit(finite),
+        state_edit(finite),
+        state_edit(finite),
+        guess_edit(finite),
+    )
 }
 
 /// Runs one SCvx case: parameters (through `$params`, which writes the
@@ -699,4 +705,36 @@ fn scvx_brachistochrone_arbitrary_inputs() {
         input,
         |(input, max_iter)| scvx_case!(brachistochrone, &input, max_iter, |_, _| true),
     );
+}
+
+/// Writes the edited gate positions into the race parameters.
+fn race_params(p: &mut quadrotor_racing::model::Params, edit: &VectorEdit) -> bool {
+    let mut flat: Vec<f64> = p.gates.iter().flatten().copied().collect();
+    edit.apply(&mut flat);
+    for (gate, chunk) in p.gates.iter_mut().zip(flat.chunks_exact(3)) {
+        gate.copy_from_slice(chunk);
+    }
+    all_finite(&flat)
+}
+
+/// The 6-DoF race (slow in the test profile): one case of finite values,
+/// at most 3 SCvx iterations, on a thread with room for the solver (built on the stack
+/// before it is boxed).
+#[test]
+fn scvx_quadrotor_racing_arbitrary_inputs() {
+    let worker = std::thread::Builder::new()
+        .stack_size(64 << 20)
+        .spawn(|| {
+            let input = (scvx_input_with(true), 1usize..=3);
+            run(
+                "SCvx, quadrotor_racing",
+                SCVX_RACE_CASES,
+                input,
+                |(input, max_iter)| scvx_case!(quadrotor_racing, &input, max_iter, race_params),
+            );
+        })
+        .expect("spawn");
+    if let Err(e) = worker.join() {
+        std::panic::resume_unwind(e);
+    }
 }
