@@ -208,7 +208,7 @@ prop_compose! {
 
 /// Cases per class: 120 + 120 + 80 + 80 + 80 + 20 = 500 per level.
 macro_rules! suite {
-    ($($name:ident, $strict:ident, $spec:ident, $cases:expr;)*) => {
+    ($($name:ident, $(#[$strict_attr:meta])* $strict:ident, $spec:ident, $cases:expr;)*) => {
         $(
             proptest! {
                 #![proptest_config(config($cases))]
@@ -220,7 +220,7 @@ macro_rules! suite {
             proptest! {
                 #![proptest_config(config($cases))]
                 #[test]
-                #[ignore = "solver-core: cones of size 1 can end with s outside K, and some problems stop at AlmostSolved where Clarabel reaches Solved"]
+                $(#[$strict_attr])*
                 fn $strict(spec in $spec(1)) {
                     check(&spec, true)?;
                 }
@@ -231,11 +231,17 @@ macro_rules! suite {
 
 suite! {
     random_qp_agrees_with_clarabel, strict_random_qp, qp_spec, 120;
-    random_socp_agrees_with_clarabel, strict_random_socp, socp_spec, 120;
-    random_lp_agrees_with_clarabel, strict_random_lp, lp_spec, 80;
+    random_socp_agrees_with_clarabel,
+        #[ignore = "solver-core: some problems stop at AlmostSolved near the optimum where Clarabel reaches Solved"]
+        strict_random_socp, socp_spec, 120;
+    random_lp_agrees_with_clarabel,
+        #[ignore = "solver-core: some problems stop at AlmostSolved near the optimum (a direction that is not finite) where Clarabel reaches Solved"]
+        strict_random_lp, lp_spec, 80;
     rank_deficient_equalities_agree_with_clarabel, strict_rank_deficient_equalities, degenerate_spec, 80;
     badly_scaled_problems_agree_with_clarabel, strict_badly_scaled_problems, scaled_spec, 80;
-    larger_sparse_problems_agree_with_clarabel, strict_larger_sparse_problems, large_spec, 20;
+    larger_sparse_problems_agree_with_clarabel,
+        #[ignore = "solver-core: some problems stop at AlmostSolved where Clarabel reaches Solved"]
+        strict_larger_sparse_problems, large_spec, 20;
 }
 
 /// `minimize 1/2 ||x||^2 + c'x` with each `x_i` in its own cone of size 1

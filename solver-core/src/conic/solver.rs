@@ -722,7 +722,7 @@ fn run<F: Float, O: ConicObserver<F>>(
                 ];
                 tau_den = terms.iter().fold(zero, |a, t| a + *t);
                 let size = terms.iter().fold(zero, |a, t| a + t.abs());
-                if !(tau_den > zero) && tau_den.abs() <= F::EPSILON.sqrt() * size {
+                if !(tau_den > zero) && tau_den.abs() <= F::from_f64(1e-5) * size {
                     // near the optimum the terms above cancel to rounding;
                     // the same value in the form the KKT system makes
                     // positive: kappa / tau + |W z1|^2 + (x1 - x/tau)' P (x1 - x/tau)
@@ -790,19 +790,31 @@ fn run<F: Float, O: ConicObserver<F>>(
                 // rounding can put a point the exact step keeps inside on the
                 // boundary (single precision, badly scaled cones): back off
                 let back = F::from_f64(0.8);
+                let mut inside = false;
                 for _ in 0..20 {
-                    let inside = cones.interior_after(s.get(p..)?, ds.get(p..)?, alpha)
+                    inside = cones.interior_after(s.get(p..)?, ds.get(p..)?, alpha)
                         && cones.interior_after(z.get(p..)?, dz.get(p..)?, alpha);
                     if inside {
                         break;
                     }
                     alpha *= back;
                 }
-                axpy(alpha, dx, x);
-                axpy(alpha, dz, z);
-                axpy(alpha, ds, s);
-                tau += alpha * dtau;
-                kappa += alpha * dkappa;
+                let finite = all_finite(dx)
+                    && all_finite(dz)
+                    && all_finite(ds)
+                    && dtau.is_finite()
+                    && dkappa.is_finite();
+                if inside && finite {
+                    axpy(alpha, dx, x);
+                    axpy(alpha, dz, z);
+                    axpy(alpha, ds, s);
+                    tau += alpha * dtau;
+                    kappa += alpha * dkappa;
+                } else {
+                    // a direction that leaves the cones or the finite
+                    // numbers: keep the iterate, stop below
+                    alpha = zero;
+                }
             }
         }
         if !(tau_den > zero) || !tau_den.is_finite() {
