@@ -84,3 +84,22 @@ fn sizes_at_the_limits_are_accepted() {
         panic!("{e}");
     }
 }
+
+/// `tan(-1e309 * pi / 180)` in the powered-descent glide slope (a number
+/// replaced by the fuzzer) folded to NaN, and the emitter panicked on the
+/// NaN literal; a constant that is not finite is now a located error.
+#[test]
+fn non_finite_constants_are_errors() {
+    for expr in ["tan(-1e309 * pi / 180)", "1e309", "-1e309"] {
+        rejected(
+            &format!("{HEAD}const c = {expr};\nstate x;\n{TAIL}"),
+            "evaluates to NaN or infinity",
+        );
+    }
+    // inside a constraint, at the offending subexpression
+    let text = format!(
+        "{HEAD}state x;\n{}constraint slope at all: x <= tan(-1e309 * pi / 180);\n",
+        TAIL
+    );
+    rejected(&text, "evaluates to NaN or infinity");
+}

@@ -614,6 +614,18 @@ impl Checker {
     }
 
     fn eval(&mut self, e: &Expr, ctx: Ctx) -> R<Value> {
+        let v = self.eval_expr(e, ctx)?;
+        let dag = &self.dag;
+        if v.data
+            .iter()
+            .any(|&d| dag.as_const(d).is_some_and(|c| !c.is_finite()))
+        {
+            return self.fail(e.span, "this expression evaluates to NaN or infinity");
+        }
+        Ok(v)
+    }
+
+    fn eval_expr(&mut self, e: &Expr, ctx: Ctx) -> R<Value> {
         match &e.kind {
             ExprKind::Num(v) => Ok(self.scalar(*v)),
             ExprKind::Name(n) => self.lookup(n, ctx),
