@@ -22,7 +22,7 @@
 //! ROBUST_SCALE=20 cargo test -p host-tests --test robust_fuzz -- --test-threads=2
 //! ```
 
-use codegen::problem::{lower, parse_str};
+use codegen::problem::{emit, lower, parse_str};
 use codegen::socp::{HostSolver, SocpError, SocpProblem};
 use host_tests::robust::{
     HOSTILE_NUMBERS, HOSTILE_TOKENS, Mutation, SPECIAL_F64, VectorEdit, all_finite,
@@ -37,6 +37,7 @@ use std::sync::OnceLock;
 /// CI case counts per target (times `ROBUST_SCALE`).
 const PARSER_ARBITRARY_CASES: u32 = 3000;
 const PARSER_MUTATED_CASES: u32 = 4000;
+const PARSER_EMITTED_CASES: u32 = 100;
 const JSON_ARBITRARY_CASES: u32 = 3000;
 const JSON_MUTATED_CASES: u32 = 3000;
 const CONIC_MPC_CASES: u32 = 600;
@@ -276,6 +277,39 @@ fn problem_language_mutated_files() {
         |(file, mutations)| {
             let (_, text) = &files[file.index(files.len())];
             check_traj(&mutate(text, &mutations))
+        },
+    );
+}
+
+/// Mutated small descriptions that still check are lowered and emitted as
+/// a whole crate (what `trajgen generate` writes): the emitter must not
+/// panic on anything the checker accepts.
+#[test]
+fn problem_language_mutated_files_emitted() {
+    let small: Vec<&(String, String)> = traj_files()
+        .iter()
+        .filter(|(_, t)| t.len() < 3000)
+        .collect();
+    let input = (
+        any::<prop::sample::Index>(),
+        prop::collection::vec(mutation(), 1..3),
+    );
+    run(
+        "problem language, mutated files, emitted",
+        PARSER_EMITTED_CASES,
+        input,
+        |(file, mutations)| {
+            let (name, text) = small[file.index(small.len())];
+            let label = check_traj(&mutate(text, &mutations))?;
+            if label == "valid" {
+                let spec = parse_str(&mutate(text, &mutations), name)
+                    .map_err(|e| TestCaseError::fail(e.to_string()))?;
+                let model = lower::lower(&spec);
+                let files = emit::crate_files(&model, emit::scalar_of(&model), name);
+                prop_assert!(files.iter().any(|(path, _)| path.ends_with("lib.rs")));
+                return Ok("valid, emitted".into());
+            }
+            Ok(label)
         },
     );
 }
