@@ -13,6 +13,8 @@
 use codegen::socp::{Csc, SocpProblem};
 use host_tests::compare::{self, Comparison};
 use host_tests::conic_checks::relative_gap;
+use host_tests::reference;
+use host_tests::registry::source_path;
 use solver_core::conic::Status;
 use solver_core::scvx::{self, NoObserver};
 
@@ -520,23 +522,28 @@ fn cone_tip_is_the_only_feasible_point() {
 // ---------------------------------------------------------------------------
 // SCvx from a guess that violates every constraint
 
-/// Solves a generated SCvx problem from its own guess and from an absurd
-/// one (every state and control far outside its bounds, final time
-/// outside its bounds); both must converge to the same final time.
+/// Solves a generated SCvx problem from its own guess, and from an absurd
+/// one (every state 1e3 outside its bounds, alternating sides, controls
+/// 1e2 below their lower bounds, final time 1e3, outside its bounds) with
+/// both the generated solver and the independent reference solver
+/// (`host_tests::reference`, Clarabel subproblems, same description). From
+/// the absurd guess both must end with the same status; when they
+/// converge, at the final time of the cold start to `tol` (relative) and of
+/// the reference to `tol` too. Returns (cold start, absurd guess).
 macro_rules! absurd_guess {
-    ($krate:ident, $tf:expr, $tol:expr) => {{
+    ($krate:ident, $tol:expr) => {{
         use $krate::{model, solver};
-        let mut reference = Box::new(solver::Solver::new());
-        let r0 = reference.solve(&mut NoObserver);
+        let name = stringify!($krate);
+        let tol: f64 = $tol;
+        let mut cold = Box::new(solver::Solver::new());
+        let r0 = cold.solve(&mut NoObserver);
         assert_eq!(r0.status, scvx::Status::Converged);
-        let mut s = Box::new(solver::Solver::new());
         let mut x = [[0.0; model::NX]; model::NODES];
         let mut u = [[0.0; model::NU]; model::NODES];
         for (k, row) in x.iter_mut().enumerate() {
             for (i, v) in row.iter_mut().enumerate() {
-                let hi = model::STATE_UPPER[i].unwrap_or(0.0);
                 let sign = if (k + i) % 2 == 0 { 1.0 } else { -1.0 };
-                *v = hi + sign * 1e3;
+                *v = model::STATE_UPPER[i].unwrap_or(0.0) + sign * 1e3;
             }
         }
         for row in u.iter_mut() {
@@ -544,39 +551,93 @@ macro_rules! absurd_guess {
                 *v = model::CONTROL_LOWER[j].unwrap_or(0.0) - 1e2;
             }
         }
-        s.set_guess(&x, &u, $tf);
+        let mut s = Box::new(solver::Solver::new());
+        s.set_guess(&x, &u, 1e3);
         let r = s.solve(&mut NoObserver);
+        let pb = reference::Problem::from_file(&source_path(name)).expect("problem file");
+        let start = reference::Trajectory {
+            x: x.iter().flatten().copied().collect(),
+            u: u.iter().flatten().copied().collect(),
+            s: vec![1e3; model::NODES - 1],
+        };
+        let rr = reference::solve(&pb, Some(start));
         println!(
-            "{}: default guess {:?} in {} it, tf {:.9}; absurd guess {:?} in {} it, tf {:.9}",
-            stringify!($krate),
+            "{name}: own guess {:?} in {} it, tf {:.9}; absurd guess {:?} in {} it, tf {:.9}; \
+             reference from the absurd guess {:?} in {} it, tf {:.9}",
             r0.status,
             r0.iterations,
             r0.final_time,
             r.status,
             r.iterations,
-            r.final_time
-        );
-        assert_eq!(r.status, scvx::Status::Converged, "{r:?}");
-        let gap = (r.final_time - r0.final_time).abs() / r0.final_time;
-        assert!(
-            gap <= $tol,
-            "final time {} vs {}",
             r.final_time,
-            r0.final_time
+            rr.status,
+            rr.iterations,
+            rr.final_time
         );
+        assert_eq!(
+            r.status.as_str(),
+            rr.status.as_str(),
+            "{name}: status differs from the reference"
+        );
+        if r.status == scvx::Status::Converged {
+            for (what, tf) in [("cold start", r0.final_time), ("reference", rr.final_time)] {
+                let gap = (r.final_time - tf).abs() / tf;
+                assert!(
+                    gap <= tol,
+                    "{name}: final time {} vs the {what}'s {tf}",
+                    r.final_time
+                );
+            }
+        }
         (r0, r)
     }};
 }
 
+/// Runs `f` on a thread with room for the larger solvers (built on the
+/// stack before they are boxed).
+fn big_stack(f: impl FnOnce() + Send + 'static) {
+    let worker = std::thread::Builder::new()
+        .stack_size(64 << 20)
+        .spawn(f)
+        .expect("spawn");
+    if let Err(e) = worker.join() {
+        std::panic::resume_unwind(e);
+    }
+}
+
 #[test]
 fn scvx_absurd_guess_brachistochrone() {
-    // the final time is bounded by 0..=10 in the description
-    absurd_guess!(brachistochrone, 1e3, 1e-4);
+    big_stack(|| {
+        let (_, r) = absurd_guess!(brachistochrone, 1e-4);
+        assert_eq!(r.status, scvx::Status::Converged);
+    });
 }
 
 #[test]
 fn scvx_absurd_guess_dubins_car() {
-    absurd_guess!(dubins_car, 1e3, 1e-3);
+    big_stack(|| {
+        let (_, r) = absurd_guess!(dubins_car, 1e-4);
+        assert_eq!(r.status, scvx::Status::Converged);
+    });
+}
+
+/// From this guess the first subproblem of the parking problem has no
+/// feasible point: both solvers certify it (`SubproblemFailure
+/// (PrimalInfeasible)` after one iteration), a property of the
+/// subproblem's exact constraints, not of either conic solver.
+#[test]
+fn scvx_absurd_guess_parking() {
+    big_stack(|| {
+        absurd_guess!(parking, 1e-4);
+    });
+}
+
+/// As for parking: both solvers find the first subproblem infeasible.
+#[test]
+fn scvx_absurd_guess_target_tracking() {
+    big_stack(|| {
+        absurd_guess!(target_tracking, 1e-4);
+    });
 }
 
 // ---------------------------------------------------------------------------
@@ -625,18 +686,21 @@ fn far_bound_1e10_is_solved_to_the_tolerance() {
 }
 
 #[test]
-#[ignore = "SCvx (parking): from the absurd guess the first subproblem is PrimalInfeasible \
-            (SubproblemFailure(PrimalInfeasible) after 1 iteration; Converged in 24 from its own \
-            guess): a constraint kept exactly in the subproblem cannot be met from that \
-            linearization, and no buffer or fallback absorbs it"]
-fn scvx_absurd_guess_parking() {
-    absurd_guess!(parking, 1e3, 1e-3);
+#[ignore = "generated vs reference from the absurd guess: the generated solver converges in 29 \
+            iterations to tf = 3.530 (the cold start's optimum is 1.200, a 2.9x worse local \
+            solution) while the reference's first subproblem is PrimalInfeasible: the two \
+            subproblem formulations differ on a reference far outside the bounds"]
+fn scvx_absurd_guess_obstacle_avoidance() {
+    big_stack(|| {
+        absurd_guess!(obstacle_avoidance, 1e-3);
+    });
 }
 
 #[test]
-#[ignore = "SCvx (target_tracking): from the absurd guess the first subproblem is \
-            PrimalInfeasible (SubproblemFailure(PrimalInfeasible) after 1 iteration; Converged \
-            in 21 from its own guess), as for parking"]
-fn scvx_absurd_guess_target_tracking() {
-    absurd_guess!(target_tracking, 1e3, 1e-3);
+#[ignore = "generated vs reference from the absurd guess: the generated solver converges in 51 \
+            iterations (tf fixed at 3), the reference stops at its iteration limit (200)"]
+fn scvx_absurd_guess_three_link_arm() {
+    big_stack(|| {
+        absurd_guess!(three_link_arm, 1e-3);
+    });
 }
