@@ -176,9 +176,6 @@ fn the_peer_allowance_admits_deeper_grazes() {
 
 /// A re-solve from the converged flight takes at most two iterations.
 #[test]
-#[ignore = "fails: from its own converged flight the loop stalls at a virtual control of 1.4e-8 \
-            (tolerance 1e-8) with steps of 1e-15 and the initial trust-region weight, until the \
-            iteration limit"]
 fn warm_start_takes_at_most_two_iterations() {
     big_stack(|| {
         let mut s = Box::new(Solver::new());
@@ -188,6 +185,9 @@ fn warm_start_takes_at_most_two_iterations() {
         eprintln!("{first:?}\n{again:?}");
         assert_eq!(again.status, Status::Converged);
         assert!(again.iterations <= 2, "{again:?}");
+        // and it stays at the converged flight time
+        let drift = (again.final_time - first.final_time).abs() / first.final_time;
+        assert!(drift < 1e-4, "{first:?}\n{again:?}");
     });
 }
 

@@ -148,7 +148,7 @@ pub const SETTINGS: Settings = Settings {
     virtual_buffer_weight: 1.0,
     cost_weight: 0.01,
     tol_trust_region: 0.0001,
-    tol_virtual_control: 1e-8,
+    tol_virtual_control: 3e-8,
     tol_virtual_buffer: 0.0001,
     ctcs_tolerance: 1e-9,
     trust_region_factor: 2.0,
