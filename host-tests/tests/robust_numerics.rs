@@ -686,8 +686,8 @@ fn far_bound_1e10_is_solved_to_the_tolerance() {
 }
 
 #[test]
-#[ignore = "generated vs reference from the absurd guess: the generated solver converges in 29 \
-            iterations to tf = 3.530 (the cold start's optimum is 1.200, a 2.9x worse local \
+#[ignore = "generated vs reference from the absurd guess: the generated solver converges in 30 \
+            iterations to tf = 3.525 (the cold start's optimum is 1.200, a 2.9x worse local \
             solution) while the reference's first subproblem is PrimalInfeasible: the two \
             subproblem formulations differ on a reference far outside the bounds"]
 fn scvx_absurd_guess_obstacle_avoidance() {
