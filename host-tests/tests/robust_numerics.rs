@@ -139,22 +139,31 @@ fn lp_with_rows_scaled_from_1e_minus8_to_1e8() {
         }
     };
     let plain = both("LP unscaled", &build([1.0; 6]), Status::Solved);
-    let scaled = both(
-        "LP rows scaled 1e-8..1e8",
-        &build([1e-8, 1e8, 1e-4, 1e8, 1e-8, 1e-8]),
-        Status::Solved,
-    );
+    let scaled =
+        compare::solve_both(&build([1e-8, 1e8, 1e-4, 1e8, 1e-8, 1e-8])).expect("valid structure");
+    println!("LP rows scaled 1e-8..1e8: {}", scaled.summary());
     assert!(relative_gap(plain.ours.info.objective, -2.25) <= GAP_TOL);
     for (xi, ei) in plain.ours.x.iter().zip([0.25, 0.25, 0.5]) {
         assert!((xi - ei).abs() <= 1e-6, "x = {:?}", plain.ours.x);
     }
-    // a row scaled by 1e-8 is met to the feasibility tolerance in its own
-    // units, so `x3 <= 0.5` holds only to about 1e-4 after scaling: both
-    // solvers stop Solved 1.3e-4 from the unscaled optimum (and within
-    // GAP_TOL of each other, checked above)
+    // scaled, ours reaches the unscaled optimum (its dual residual is
+    // relative to the terms of the dual equation); Clarabel stops Solved
+    // 1.3e-4 away
+    assert_eq!(
+        scaled.ours.info.status,
+        Status::Solved,
+        "{}",
+        scaled.summary()
+    );
+    assert_eq!(scaled.theirs.status, Status::Solved, "{}", scaled.summary());
     let off = relative_gap(scaled.ours.info.objective, -2.25);
-    println!("scaled LP: {off:.2e} from the unscaled optimum");
-    assert!(off <= 1e-3, "{}", scaled.summary());
+    println!("scaled LP: ours {off:.2e} from the unscaled optimum");
+    assert!(off <= GAP_TOL, "{}", scaled.summary());
+    for (xi, ei) in scaled.ours.x.iter().zip([0.25, 0.25, 0.5]) {
+        assert!((xi - ei).abs() <= 1e-6, "x = {:?}", scaled.ours.x);
+    }
+    let theirs_off = relative_gap(scaled.theirs.objective, -2.25);
+    assert!(theirs_off <= 1e-3, "{}", scaled.summary());
 }
 
 /// Columns scaled by 1e-4..1e4 inside one cone (the cost then spans
@@ -656,11 +665,12 @@ fn infeasible_at_the_tolerance() {
     );
 }
 
+/// `minimize -x` over `0 <= x <= 1e10`: either the optimum -1e10 to the
+/// tolerance or a status that is not a solution (with the dual residual
+/// relative to |x| this ended `Solved` 1.9e-4 away; now, like Clarabel, it
+/// reaches the iteration limit).
 #[test]
-#[ignore = "solver-core: minimize -x over 0 <= x <= 1e10 returns Solved at x = 9.998125e9, a \
-            relative gap of 1.9e-4 to the optimum -1e10 (tol_gap_rel is 1e-8; at 1e8 and 1e12 \
-            the answer is right); Clarabel stops at MaxIterations"]
-fn far_bound_1e10_is_solved_to_the_tolerance() {
+fn far_bound_1e10_is_not_solved_wrongly() {
     let far = SocpProblem {
         n: 1,
         m: 2,

@@ -585,10 +585,13 @@ fn run<F: Float, O: ConicObserver<F>>(
         let gap_rel = gap_abs / one.max(pcost.abs().min(dcost.abs()));
         let norm_x = norm_inf_scaled(x, dsc) * itau;
         let norm_s = norm_inf_unscaled(s, esc) * itau;
-        let norm_z = norm_inf_scaled(z, esc) * itau / cscale;
         let res_primal = norm_inf_unscaled(rz, esc) * itau / one.max(norm_b + norm_x + norm_s);
+        // relative to the terms of the dual equation P x + A'y + G'z + q
+        // (not to |x|, which would let a far bound hide a dual residual)
+        let norm_px = norm_inf_unscaled(px, dsc) * itau / cscale;
+        let norm_atz = norm_inf_unscaled(xt, dsc) * itau / cscale;
         let res_dual =
-            norm_inf_unscaled(rx, dsc) * itau / cscale / one.max(norm_q + norm_x + norm_z);
+            norm_inf_unscaled(rx, dsc) * itau / cscale / one.max(norm_q + norm_px + norm_atz);
         // infeasibility measures (homogeneous in the rays)
         let zn = norm_inf_scaled(z, esc) / cscale;
         let (bz_n, pinf) = if zn > zero {
