@@ -134,3 +134,24 @@ fn the_quadrotor_problem_checks() {
     assert_eq!(spec.settings.nodes, 22);
     assert_eq!(spec.params[0].array, Some(10));
 }
+
+#[test]
+fn equilibration_setting_is_a_flag() {
+    let dynamics = "dynamics { d/dt p = v; d/dt v = a; }\n";
+    let ok = BASE.replace(
+        "settings { nodes: 5 }",
+        "settings { nodes: 5, equilibration: false }",
+    );
+    let spec = parse_str(&format!("{ok}{dynamics}"), "demo.traj").expect("valid file");
+    assert!(!spec.settings.equilibration);
+    let spec = parse_str(&format!("{BASE}{dynamics}"), "demo.traj").expect("valid file");
+    assert!(spec.settings.equilibration, "on by default");
+    let bad = BASE.replace(
+        "settings { nodes: 5 }",
+        "settings { nodes: 5, equilibration: 0 }",
+    );
+    let err = parse_str(&format!("{bad}{dynamics}"), "demo.traj").expect_err("not a flag");
+    let d = &err.diagnostics.0[0];
+    assert_eq!(d.line_col(), (2, 37));
+    assert_eq!(d.message, "expected `true` or `false`");
+}

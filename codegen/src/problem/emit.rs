@@ -1012,6 +1012,7 @@ pub fn model_tokens_with(model: &Model, real: Real) -> TokenStream {
     ]
     .map(lit);
     let [w0, w1, w2, w3, w4, w5, w6, w7, w8, w9] = w;
+    let equilibration = st.equilibration;
     let name_doc = format!(
         " Model of `{}`: {} states, {} controls, {} nodes.",
         model.name, model.nx, model.nu, model.settings.nodes
@@ -1088,6 +1089,8 @@ pub fn model_tokens_with(model: &Model, real: Real) -> TokenStream {
             pub trust_region_factor: Real,
             /// Largest ratio of the adapted to the initial weight.
             pub max_weight_scaling: Real,
+            /// Ruiz equilibration of the conic subproblems.
+            pub equilibration: bool,
         }
 
         /// Settings of this model.
@@ -1096,6 +1099,7 @@ pub fn model_tokens_with(model: &Model, real: Real) -> TokenStream {
             trust_region_weight: #w0, virtual_control_weight: #w1, virtual_buffer_weight: #w2,
             cost_weight: #w3, tol_trust_region: #w4, tol_virtual_control: #w5, tol_virtual_buffer: #w6,
             ctcs_tolerance: #w7, trust_region_factor: #w8, max_weight_scaling: #w9,
+            equilibration: #equilibration,
         };
 
         /// Final time.

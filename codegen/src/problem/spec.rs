@@ -116,6 +116,10 @@ pub struct Settings {
     pub trust_region_factor: f64,
     /// Largest ratio between the adapted and the initial weight.
     pub max_weight_scaling: f64,
+    /// Ruiz equilibration of each conic subproblem (setting
+    /// `equilibration: false` turns it off for subproblems that the
+    /// scaling from the bounds already conditions well).
+    pub equilibration: bool,
 }
 
 impl Default for Settings {
@@ -137,6 +141,7 @@ impl Default for Settings {
             single_precision: false,
             trust_region_factor: 2.0,
             max_weight_scaling: 100.0,
+            equilibration: true,
         }
     }
 }
@@ -1604,11 +1609,19 @@ fn settings(c: &mut Checker, fields: &[Field]) {
             }
             continue;
         }
-        if key == "bounds_ctcs" {
-            match word(&f.value).as_deref() {
-                Some("true") => c.settings.bounds_ctcs = true,
-                Some("false") => c.settings.bounds_ctcs = false,
-                _ => c.err(span, "expected `true` or `false`"),
+        if key == "bounds_ctcs" || key == "equilibration" {
+            let flag = match word(&f.value).as_deref() {
+                Some("true") => true,
+                Some("false") => false,
+                _ => {
+                    c.err(span, "expected `true` or `false`");
+                    continue;
+                }
+            };
+            if key == "bounds_ctcs" {
+                c.settings.bounds_ctcs = flag;
+            } else {
+                c.settings.equilibration = flag;
             }
             continue;
         }

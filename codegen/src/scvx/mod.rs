@@ -727,10 +727,14 @@ fn solver_tokens(model: &Model, st: &ScvxStructure) -> TokenStream {
                 conic: if SINGLE {
                     ::solver_core::conic::Settings {
                         equilibrate_rhs: false,
+                        equilibrate_enable: s.equilibration,
                         ..::solver_core::conic::Settings::single_precision()
                     }
                 } else {
-                    ::solver_core::conic::Settings::default()
+                    ::solver_core::conic::Settings {
+                        equilibrate_enable: s.equilibration,
+                        ..::solver_core::conic::Settings::default()
+                    }
                 },
             }
         }

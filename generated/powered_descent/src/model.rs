@@ -73,6 +73,8 @@ pub struct Settings {
     pub trust_region_factor: Real,
     /// Largest ratio of the adapted to the initial weight.
     pub max_weight_scaling: Real,
+    /// Ruiz equilibration of the conic subproblems.
+    pub equilibration: bool,
 }
 /// Settings of this model.
 pub const SETTINGS: Settings = Settings {
@@ -89,6 +91,7 @@ pub const SETTINGS: Settings = Settings {
     ctcs_tolerance: 1e-6,
     trust_region_factor: 2.0,
     max_weight_scaling: 100.0,
+    equilibration: true,
 };
 /// Final time.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -93,6 +93,8 @@ pub struct Settings {
     pub trust_region_factor: Real,
     /// Largest ratio of the adapted to the initial weight.
     pub max_weight_scaling: Real,
+    /// Ruiz equilibration of the conic subproblems.
+    pub equilibration: bool,
 }
 /// Settings of this model.
 pub const SETTINGS: Settings = Settings {
@@ -109,6 +111,7 @@ pub const SETTINGS: Settings = Settings {
     ctcs_tolerance: 0.0001,
     trust_region_factor: 1.4,
     max_weight_scaling: 100.0,
+    equilibration: false,
 };
 /// Final time.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -2067,10 +2067,14 @@ pub fn default_settings() -> scvx::Settings<Real> {
         conic: if SINGLE {
             ::solver_core::conic::Settings {
                 equilibrate_rhs: false,
+                equilibrate_enable: s.equilibration,
                 ..::solver_core::conic::Settings::single_precision()
             }
         } else {
-            ::solver_core::conic::Settings::default()
+            ::solver_core::conic::Settings {
+                equilibrate_enable: s.equilibration,
+                ..::solver_core::conic::Settings::default()
+            }
         },
     }
 }
