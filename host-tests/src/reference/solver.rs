@@ -17,14 +17,11 @@
 //!   below their tolerances and the next linearization finds the largest
 //!   scaled nonlinear defect below `tol_defect`, every nonlinear CTCS
 //!   increment within twice its allowance plus `tol_defect` (scaled) and
-//!   within [`CTCS_SLACK`] allowances, and the nonconvex violation below
-//!   the buffer tolerance; otherwise the best-merit iterate is returned.
+//!   within [`CTCS_SLACK`] allowances (the runtime's rule), and the
+//!   nonconvex violation below the buffer tolerance; otherwise the
+//!   best-merit iterate is returned.
 
 use std::time::{Duration, Instant};
-
-/// Largest multiple of its allowance a nonlinear CTCS increment may reach
-/// at convergence (the runtime's rule).
-pub const CTCS_SLACK: f64 = 1000.0;
 
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
@@ -34,6 +31,7 @@ use clarabel::solver::{
 
 use super::integrate::{self, Interval};
 use super::problem::{Class, Form, Problem, Time};
+use solver_core::scvx::CTCS_SLACK;
 
 /// How a reference solve ended (the meanings of `solver_core::scvx::Status`).
 #[derive(Clone, Debug, PartialEq)]

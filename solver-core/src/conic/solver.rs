@@ -294,6 +294,11 @@ struct Measures<F> {
     ktratio: F,
 }
 
+/// The tau denominator is evaluated in its positive form when the usual
+/// form comes out non-positive within this fraction of the size of its
+/// terms (cancellation near the optimum).
+const TAU_CANCELLATION: f64 = 1e-5;
+
 /// Solves one conic program over a precomputed KKT pattern.
 ///
 /// `work` must hold at least [`ConicDims::workspace_len`](super::ConicDims::workspace_len)
@@ -725,7 +730,7 @@ fn run<F: Float, O: ConicObserver<F>>(
                 ];
                 tau_den = terms.iter().fold(zero, |a, t| a + *t);
                 let size = terms.iter().fold(zero, |a, t| a + t.abs());
-                if !(tau_den > zero) && tau_den.abs() <= F::from_f64(1e-5) * size {
+                if !(tau_den > zero) && tau_den.abs() <= F::from_f64(TAU_CANCELLATION) * size {
                     // near the optimum the terms above cancel to rounding;
                     // the same value in the form the KKT system makes
                     // positive: kappa / tau + |W z1|^2 + (x1 - x/tau)' P (x1 - x/tau)
@@ -802,9 +807,9 @@ fn run<F: Float, O: ConicObserver<F>>(
                     }
                     alpha *= back;
                 }
+                // (`inside` is false for a non-finite conic part of ds or dz)
                 let finite = all_finite(dx)
-                    && all_finite(dz)
-                    && all_finite(ds)
+                    && all_finite(dz.get(..p)?)
                     && dtau.is_finite()
                     && dkappa.is_finite();
                 if inside && finite {

@@ -31,7 +31,7 @@ pub use layout::{
     Class, ConstraintLayout, Form, Layout, Sink, SubproblemDims, TimeLayout, Values, ZeroValues,
     assemble,
 };
-pub use solve::{Buffers, SubproblemPattern, Workspace, solve};
+pub use solve::{Buffers, CTCS_SLACK, SubproblemPattern, Workspace, solve};
 
 use crate::conic;
 pub use crate::discretize::Hold;
@@ -82,8 +82,9 @@ pub struct Settings<F> {
     /// Convergence tolerance on the largest nonlinear defect of the returned
     /// trajectory, each state scaled by its bounds (checked by one more
     /// discretization after the subproblem met the other tolerances; the
-    /// same check requires every nonlinear CTCS increment to stay within ten
-    /// times `ctcs_tolerance`).
+    /// same check requires every nonlinear CTCS increment to stay within
+    /// twice `ctcs_tolerance` plus `tol_defect` (scaled) and within
+    /// [`CTCS_SLACK`] times `ctcs_tolerance`).
     pub tol_defect: F,
     /// Allowed increment of each CTCS state per interval.
     pub ctcs_tolerance: F,

@@ -483,7 +483,7 @@ fn linearize<F: Float, M: Model<F>>(
 /// How many times its allowance a nonlinear CTCS increment may reach at
 /// convergence: the subproblem holds the linearized increment to the
 /// allowance, the linearization error of the last step adds to it.
-const CTCS_SLACK: f64 = 1000.0;
+pub const CTCS_SLACK: f64 = 1000.0;
 
 /// Scaled 1-norm of the nonlinear defects, the buffer-type violation of
 /// the nonconvex constraints, the largest scaled defect and the largest
