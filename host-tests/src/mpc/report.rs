@@ -20,11 +20,11 @@ pub struct TimedLoop {
     pub run: ClosedLoop,
     /// Per-step time, the median over the runs.
     pub step_times: Vec<Duration>,
-    /// Median, 99th percentile and maximum per-step time [s].
+    /// Median, 99th percentile and maximum per-step time (s).
     pub median_s: f64,
-    /// 99th percentile [s].
+    /// 99th percentile (s).
     pub p99_s: f64,
-    /// Maximum [s].
+    /// Maximum (s).
     pub max_s: f64,
 }
 
