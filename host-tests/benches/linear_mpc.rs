@@ -27,6 +27,7 @@
 
 use host_tests::mpc::generated::{GENERATED_HORIZON, GeneratedStep};
 use host_tests::mpc::report::{TimedLoop, timed};
+use host_tests::mpc::riccati::{self, RiccatiStep};
 use host_tests::mpc::scenario::{STEPS, Scenario, simulate, window};
 use host_tests::mpc::step::{ClarabelStep, HostStep, StepSolver};
 use host_tests::mpc::step_settings;
@@ -46,6 +47,18 @@ fn row(solver: &str, horizon: usize, tol: &str, l: &TimedLoop) {
         l.unsolved(),
         l.run.tracking_rms
     );
+}
+
+fn riccati(horizon: usize, settings: &Settings<f64>) -> Box<dyn StepSolver> {
+    let mut lq = riccati::step_settings();
+    lq.tol_feas = settings.tol_feas;
+    lq.tol_gap_abs = settings.tol_gap_abs;
+    lq.tol_gap_rel = settings.tol_gap_rel;
+    match horizon {
+        10 => Box::new(RiccatiStep::<9>::with_settings(lq)),
+        20 => Box::new(RiccatiStep::<19>::with_settings(lq)),
+        _ => Box::new(RiccatiStep::<29>::with_settings(lq)),
+    }
 }
 
 fn ours(horizon: usize, settings: Settings<f64>) -> Box<dyn StepSolver> {
@@ -76,8 +89,12 @@ fn main() {
             settings.tol_gap_rel = d.tol_gap_rel;
             settings.tol_feas = d.tol_feas;
         }
-        let mut s = GeneratedStep::with_settings(settings);
-        let run = simulate(&mut s, scenario, STEPS);
+        let mut s: Box<dyn StepSolver> = if args.iter().any(|a| a == "--riccati") {
+            riccati(GENERATED_HORIZON, &settings)
+        } else {
+            Box::new(GeneratedStep::with_settings(settings))
+        };
+        let run = simulate(s.as_mut(), scenario, STEPS);
         // the same loop at the per-step settings, outside the counted solves
         let mut reference =
             ClarabelStep::new(GENERATED_HORIZON, &step_settings()).expect("Clarabel setup");
@@ -105,6 +122,7 @@ fn main() {
         );
         return;
     }
+    let only_riccati = args.iter().any(|a| a == "--riccati-only");
     let tolerances = [("1e-8", Settings::default()), ("1e-10", step_settings())];
     println!(
         "| N | loop | solver | tol | per step median / p99 / max [us] | iterations median / max | unsolved | position RMS [m] |"
@@ -113,6 +131,12 @@ fn main() {
     for horizon in [10, 20, 30] {
         for scenario in [Scenario::Fig8v, Scenario::Hover] {
             for (tol, settings) in &tolerances {
+                let mut r = riccati(horizon, settings);
+                let l = timed(r.as_mut(), scenario, RUNS);
+                row("Riccati (lqip runtime)", horizon, tol, &l);
+                if only_riccati {
+                    continue;
+                }
                 let name = if horizon == 20 {
                     "ours (generated crate)"
                 } else {

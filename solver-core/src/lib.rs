@@ -12,6 +12,9 @@
 //! * [`polynomial`]: minimum-snap / minimum-jerk piecewise polynomials
 //!   (closed form, corridor QP, time allocation) and the quadrotor's
 //!   differential-flatness map.
+//! * [`lqip`]: a Riccati-based interior-point method for box-constrained
+//!   linear-quadratic optimal control (linear MPC), sizes fixed by const
+//!   generics.
 //! * [`float`]: the scalar abstraction (`f64` or `f32`, elementary functions
 //!   from `libm`).
 //!
@@ -25,6 +28,7 @@
 pub mod conic;
 pub mod discretize;
 pub mod float;
+pub mod lqip;
 pub mod polynomial;
 pub mod scvx;
 

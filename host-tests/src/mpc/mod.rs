@@ -19,6 +19,7 @@
 
 pub mod generated;
 pub mod report;
+pub mod riccati;
 pub mod scenario;
 pub mod step;
 

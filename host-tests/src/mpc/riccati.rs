@@ -1,0 +1,151 @@
+//! The stage-wise Riccati interior-point method (`solver_core::lqip`) on
+//! the MPC problem, as a [`StepSolver`] of any horizon `H + 1`.
+
+use solver_core::lqip::{Bounds, Model, Settings, Solver, Status};
+
+use super::step::{StepOutcome, StepSolver};
+use super::{A, B, NU, NX, Q_DIAG, R_DIAG, U_MAX, X_MAX, u_index, x_index};
+
+/// The model of `linear_mpc.md` (canonical terminal weight `Q`) in
+/// the scalar `T`.
+pub fn model<T: solver_core::Float>() -> Model<T, NX, NU> {
+    let f = T::from_f64;
+    let mut a = [[T::ZERO; NX]; NX];
+    let mut b = [[T::ZERO; NU]; NX];
+    let mut q = [[T::ZERO; NX]; NX];
+    let mut r = [[T::ZERO; NU]; NU];
+    for i in 0..NX {
+        for j in 0..NX {
+            a[i][j] = f(A[i][j]);
+        }
+        for j in 0..NU {
+            b[i][j] = f(B[i][j]);
+        }
+        q[i][i] = f(Q_DIAG[i]);
+    }
+    for i in 0..NU {
+        r[i][i] = f(R_DIAG[i]);
+    }
+    Model {
+        a,
+        b,
+        q,
+        q_terminal: q,
+        r,
+        x_bounds: Bounds {
+            lower: [Some(f(-X_MAX)); NX],
+            upper: [Some(f(X_MAX)); NX],
+        },
+        u_bounds: Bounds {
+            lower: [Some(f(-U_MAX)); NU],
+            upper: [Some(f(U_MAX)); NU],
+        },
+    }
+}
+
+/// The per-step settings: every tolerance at `1e-10`, as the conic
+/// solver's [`super::step_settings`].
+pub fn step_settings() -> Settings<f64> {
+    Settings {
+        tol_feas: 1e-10,
+        tol_gap_abs: 1e-10,
+        tol_gap_rel: 1e-10,
+        ..Settings::new()
+    }
+}
+
+/// `solver_core::lqip` with `H` stages (horizon `H + 1`), on the heap.
+pub struct RiccatiStep<const H: usize> {
+    solver: Box<Solver<f64, NX, NU, H>>,
+    z: Vec<f64>,
+}
+
+impl<const H: usize> RiccatiStep<H> {
+    /// A solver of the MPC model with [`step_settings`].
+    pub fn new() -> Self {
+        Self::with_settings(step_settings())
+    }
+
+    /// As [`RiccatiStep::new`] with `settings`.
+    pub fn with_settings(settings: Settings<f64>) -> Self {
+        RiccatiStep {
+            solver: Box::new(Solver::new(model(), settings)),
+            z: vec![0.0; (NX + NU) * H],
+        }
+    }
+
+    /// The solver.
+    pub fn solver_mut(&mut self) -> &mut Solver<f64, NX, NU, H> {
+        &mut self.solver
+    }
+}
+
+impl<const H: usize> Default for RiccatiStep<H> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// Writes the runtime data of one step into an `lqip` solver: `x_0` and
+/// `q_k = -Q r_k` (missing references count as zero).
+pub fn set_step_data<T: solver_core::Float, const H: usize>(
+    solver: &mut Solver<T, NX, NU, H>,
+    x0: &[f64; NX],
+    refs: &[[f64; NX]],
+) {
+    for (dst, v) in solver.x0_mut().iter_mut().zip(x0) {
+        *dst = T::from_f64(*v);
+    }
+    let q_lin = solver.q_lin_mut();
+    for (k, q) in q_lin.iter_mut().enumerate() {
+        let r = refs.get(k).copied().unwrap_or([0.0; NX]);
+        for ((dst, w), ri) in q.iter_mut().zip(Q_DIAG).zip(r) {
+            *dst = T::from_f64(-w * ri);
+        }
+    }
+}
+
+/// The decision vector `z = [u_0, x_1, ..., u_{N-2}, x_{N-1}]` of an
+/// `lqip` solution.
+pub fn decision_vector<T: solver_core::Float, const H: usize>(
+    solver: &Solver<T, NX, NU, H>,
+    z: &mut Vec<f64>,
+) {
+    z.clear();
+    z.resize((NX + NU) * H, 0.0);
+    for k in 0..H {
+        for i in 0..NU {
+            z[u_index(k) + i] = solver.inputs()[k][i].to_f64();
+        }
+        for i in 0..NX {
+            z[x_index(k + 1) + i] = solver.states()[k][i].to_f64();
+        }
+    }
+}
+
+/// Converts the status (the same enum as the conic solver's).
+fn status(s: Status) -> Status {
+    s
+}
+
+impl<const H: usize> StepSolver for RiccatiStep<H> {
+    fn horizon(&self) -> usize {
+        H + 1
+    }
+
+    fn step(&mut self, x0: &[f64; NX], refs: &[[f64; NX]]) -> StepOutcome {
+        set_step_data(&mut self.solver, x0, refs);
+        let info = self.solver.solve();
+        decision_vector(&self.solver, &mut self.z);
+        StepOutcome {
+            status: status(info.status),
+            iterations: info.iterations,
+            objective: info.objective,
+            u0: self.solver.first_input(),
+        }
+    }
+
+    fn solution(&self) -> &[f64] {
+        &self.z
+    }
+}
