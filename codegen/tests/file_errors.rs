@@ -155,3 +155,24 @@ fn equilibration_setting_is_a_flag() {
     assert_eq!(d.line_col(), (2, 37));
     assert_eq!(d.message, "expected `true` or `false`");
 }
+
+#[test]
+fn refinement_tolerance_is_a_positive_number() {
+    let dynamics = "dynamics { d/dt p = v; d/dt v = a; }\n";
+    let ok = BASE.replace(
+        "settings { nodes: 5 }",
+        "settings { nodes: 5, refinement_tolerance: 1e-9 }",
+    );
+    let spec = parse_str(&format!("{ok}{dynamics}"), "demo.traj").expect("valid file");
+    assert_eq!(spec.settings.refinement_tolerance, Some(1e-9));
+    let spec = parse_str(&format!("{BASE}{dynamics}"), "demo.traj").expect("valid file");
+    assert_eq!(spec.settings.refinement_tolerance, None, "the conic default");
+    let bad = BASE.replace(
+        "settings { nodes: 5 }",
+        "settings { nodes: 5, refinement_tolerance: -1e-9 }",
+    );
+    let err = parse_str(&format!("{bad}{dynamics}"), "demo.traj").expect_err("negative");
+    let d = &err.diagnostics.0[0];
+    assert_eq!(d.line_col().0, 2);
+    assert_eq!(d.message, "`refinement_tolerance` must be a positive number");
+}

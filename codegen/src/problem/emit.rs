@@ -1013,6 +1013,13 @@ pub fn model_tokens_with(model: &Model, real: Real) -> TokenStream {
     .map(lit);
     let [w0, w1, w2, w3, w4, w5, w6, w7, w8, w9] = w;
     let equilibration = st.equilibration;
+    let refinement = match st.refinement_tolerance {
+        Some(t) => {
+            let t = lit(t);
+            quote!(Some(#t))
+        }
+        None => quote!(None),
+    };
     let name_doc = format!(
         " Model of `{}`: {} states, {} controls, {} nodes.",
         model.name, model.nx, model.nu, model.settings.nodes
@@ -1091,6 +1098,10 @@ pub fn model_tokens_with(model: &Model, real: Real) -> TokenStream {
             pub max_weight_scaling: Real,
             /// Ruiz equilibration of the conic subproblems.
             pub equilibration: bool,
+            /// Relative and absolute tolerance of the iterative refinement
+            /// of each Newton solve in the conic subproblems (`None`: the
+            /// conic solver's default).
+            pub refinement_tolerance: Option<Real>,
         }
 
         /// Settings of this model.
@@ -1099,7 +1110,7 @@ pub fn model_tokens_with(model: &Model, real: Real) -> TokenStream {
             trust_region_weight: #w0, virtual_control_weight: #w1, virtual_buffer_weight: #w2,
             cost_weight: #w3, tol_trust_region: #w4, tol_virtual_control: #w5, tol_virtual_buffer: #w6,
             ctcs_tolerance: #w7, trust_region_factor: #w8, max_weight_scaling: #w9,
-            equilibration: #equilibration,
+            equilibration: #equilibration, refinement_tolerance: #refinement,
         };
 
         /// Final time.

@@ -120,6 +120,10 @@ pub struct Settings {
     /// `equilibration: false` turns it off for subproblems that the
     /// scaling from the bounds already conditions well).
     pub equilibration: bool,
+    /// Relative and absolute tolerance of the iterative refinement of each
+    /// Newton solve of the conic subproblems (setting
+    /// `refinement_tolerance`; `None`: the conic solver's default).
+    pub refinement_tolerance: Option<f64>,
 }
 
 impl Default for Settings {
@@ -142,6 +146,7 @@ impl Default for Settings {
             trust_region_factor: 2.0,
             max_weight_scaling: 100.0,
             equilibration: true,
+            refinement_tolerance: None,
         }
     }
 }
@@ -1653,6 +1658,7 @@ fn settings(c: &mut Checker, fields: &[Field]) {
             "tol_virtual_control" => positive.then(|| s.tol_virtual_control = v).is_some(),
             "tol_virtual_buffer" => positive.then(|| s.tol_virtual_buffer = v).is_some(),
             "ctcs_tolerance" => positive.then(|| s.ctcs_tolerance = v).is_some(),
+            "refinement_tolerance" => positive.then(|| s.refinement_tolerance = Some(v)).is_some(),
             "trust_region_factor" => (v > 1.0 && v.is_finite())
                 .then(|| s.trust_region_factor = v)
                 .is_some(),

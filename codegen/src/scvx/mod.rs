@@ -725,15 +725,24 @@ fn solver_tokens(model: &Model, st: &ScvxStructure) -> TokenStream {
                 // the subproblem is already scaled from the bounds: no
                 // right-hand-side scaling on top (in f32 it stalls the race)
                 conic: if SINGLE {
-                    ::solver_core::conic::Settings {
+                    let c = ::solver_core::conic::Settings {
                         equilibrate_rhs: false,
                         equilibrate_enable: s.equilibration,
                         ..::solver_core::conic::Settings::single_precision()
+                    };
+                    // never below the single-precision refinement tolerance
+                    match s.refinement_tolerance {
+                        Some(t) => c.with_refinement_tolerance(t.max(c.iterative_refinement_reltol)),
+                        None => c,
                     }
                 } else {
-                    ::solver_core::conic::Settings {
+                    let c = ::solver_core::conic::Settings {
                         equilibrate_enable: s.equilibration,
                         ..::solver_core::conic::Settings::default()
+                    };
+                    match s.refinement_tolerance {
+                        Some(t) => c.with_refinement_tolerance(t),
+                        None => c,
                     }
                 },
             }

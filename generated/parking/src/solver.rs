@@ -1534,15 +1534,23 @@ pub fn default_settings() -> scvx::Settings<Real> {
         max_weight_scaling: s.max_weight_scaling,
         adaptive: true,
         conic: if SINGLE {
-            ::solver_core::conic::Settings {
+            let c = ::solver_core::conic::Settings {
                 equilibrate_rhs: false,
                 equilibrate_enable: s.equilibration,
                 ..::solver_core::conic::Settings::single_precision()
+            };
+            match s.refinement_tolerance {
+                Some(t) => c.with_refinement_tolerance(t.max(c.iterative_refinement_reltol)),
+                None => c,
             }
         } else {
-            ::solver_core::conic::Settings {
+            let c = ::solver_core::conic::Settings {
                 equilibrate_enable: s.equilibration,
                 ..::solver_core::conic::Settings::default()
+            };
+            match s.refinement_tolerance {
+                Some(t) => c.with_refinement_tolerance(t),
+                None => c,
             }
         },
     }

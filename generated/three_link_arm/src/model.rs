@@ -83,6 +83,10 @@ pub struct Settings {
     pub max_weight_scaling: Real,
     /// Ruiz equilibration of the conic subproblems.
     pub equilibration: bool,
+    /// Relative and absolute tolerance of the iterative refinement
+    /// of each Newton solve in the conic subproblems (`None`: the
+    /// conic solver's default).
+    pub refinement_tolerance: Option<Real>,
 }
 /// Settings of this model.
 pub const SETTINGS: Settings = Settings {
@@ -100,6 +104,7 @@ pub const SETTINGS: Settings = Settings {
     trust_region_factor: 2.0,
     max_weight_scaling: 100.0,
     equilibration: true,
+    refinement_tolerance: None,
 };
 /// Final time.
 #[derive(Clone, Copy, Debug, PartialEq)]

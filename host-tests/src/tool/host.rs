@@ -111,9 +111,15 @@ pub fn settings_of(model: &Lowered) -> Settings<f64> {
         trust_region_factor: s.trust_region_factor,
         max_weight_scaling: s.max_weight_scaling,
         adaptive: true,
-        conic: solver_core::conic::Settings {
-            equilibrate_enable: s.equilibration,
-            ..solver_core::conic::Settings::default()
+        conic: {
+            let c = solver_core::conic::Settings {
+                equilibrate_enable: s.equilibration,
+                ..solver_core::conic::Settings::default()
+            };
+            match s.refinement_tolerance {
+                Some(t) => c.with_refinement_tolerance(t),
+                None => c,
+            }
         },
     }
 }

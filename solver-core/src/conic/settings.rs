@@ -106,6 +106,20 @@ impl<F: Float> Default for Settings<F> {
 }
 
 impl<F: Float> Settings<F> {
+    /// These settings with iterative refinement stopping once the residual
+    /// of a Newton solve is at most `tol * (1 + |rhs|)` (relative and
+    /// absolute tolerance `tol`), for callers such as successive
+    /// convexification whose subproblems need less than the default
+    /// `1e-13` relative accuracy of every direction.
+    #[must_use]
+    pub fn with_refinement_tolerance(self, tol: F) -> Self {
+        Settings {
+            iterative_refinement_reltol: tol,
+            iterative_refinement_abstol: tol,
+            ..self
+        }
+    }
+
     /// Looser defaults for single precision: gap and feasibility 1e-4
     /// (reduced 1e-2), regularization scaled to `f32` resolution.
     pub fn single_precision() -> Self {
