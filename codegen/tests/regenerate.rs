@@ -109,3 +109,40 @@ fn f32_build_changes_only_the_scalar_alias() {
     assert!(a.contains("pub type Real = f64;"));
     assert_eq!(a.replace("pub type Real = f64;", "pub type Real = f32;"), b);
 }
+
+/// Every `generated/problems/*.mpc.json` has its committed crate
+/// `generated/<name>/`, identical to a fresh `trajgen mpc generate`.
+#[test]
+fn every_committed_mpc_crate_regenerates_byte_identically() {
+    let problems = root().join("generated/problems");
+    let mut files: Vec<PathBuf> = std::fs::read_dir(&problems)
+        .expect("generated/problems")
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.to_string_lossy().ends_with(".mpc.json"))
+        .collect();
+    files.sort();
+    assert!(!files.is_empty(), "no .mpc.json problem");
+    for file in files {
+        let problem = codegen::mpc::cli::read_problem(&file).unwrap_or_else(|e| panic!("{e}"));
+        let dir = root().join("generated").join(&problem.name);
+        let input = file.file_name().expect("file name").to_string_lossy();
+        let files = codegen::mpc::emit_crate(
+            &problem,
+            &input,
+            codegen::socp::Scalar::F64,
+            "../../solver-core",
+        );
+        for f in files {
+            let committed = std::fs::read_to_string(dir.join(&f.path))
+                .unwrap_or_else(|e| panic!("{}: {e}", dir.join(&f.path).display()));
+            assert!(
+                f.contents == committed,
+                "{} differs from a fresh generation of {}; run `trajgen mpc generate --input {} --out {}`",
+                dir.join(&f.path).display(),
+                file.display(),
+                file.display(),
+                dir.display()
+            );
+        }
+    }
+}

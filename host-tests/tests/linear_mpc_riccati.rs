@@ -1,26 +1,397 @@
-//! The stage-wise Riccati interior-point method on linear MPC.
+//! The stage-wise Riccati interior-point method (`solver_core::lqip`) and
+//! its generated crate `linear_mpc_riccati` on linear MPC
+//! (`shared/problems/linear_mpc.md`): the cold hover solve against the
+//! published optimum and Clarabel at N = 10, 20, 30; the closed loops with
+//! every step's input checked against Clarabel's for the same measured
+//! state; absent bounds and affine dynamics against Clarabel; bad input;
+//! single precision.
 
 use host_tests::clarabel_ref;
-use host_tests::mpc::riccati::RiccatiStep;
-use host_tests::mpc::step::StepSolver;
-use host_tests::mpc::{self, NU};
-use solver_core::conic::Status;
+use host_tests::mpc::riccati::{
+    GENERATED_RICCATI_HORIZON, GeneratedRiccatiStep, RiccatiStep, decision_vector, model,
+    set_step_data, step_settings,
+};
+use host_tests::mpc::scenario::{STEPS, Scenario, simulate};
+use host_tests::mpc::step::{ClarabelStep, StepOutcome, StepSolver};
+use host_tests::mpc::{self, A, B, NU, NX, Q_DIAG, R_DIAG, U_MAX, X_MAX};
+use solver_core::lqip::{Bounds, Settings, Solver, Status};
+
+/// Published optimum of the cold hover solve (Clarabel at 1e-10): N, J*,
+/// u0*, active input bounds.
+const COLD: [(usize, f64, [f64; NU], usize); 3] = [
+    (10, 2166.158745, [0.5, 0.5, 0.5, 0.5], 20),
+    (20, 4004.949602, [0.491296, 0.470525, 0.5, 0.5], 38),
+    (30, 4987.126581, [0.489948, 0.454590, 0.5, 0.5], 50),
+];
+
+/// Clarabel's settings for the reference answers: every tolerance at
+/// 1e-12. At 1e-10 Clarabel's inputs in the saturated hover transient lie
+/// up to 5.3e-6 from the exact optimum (the cost is flat along weakly
+/// active bounds); at 1e-12 within 5e-8 of this solver run at 1e-14.
+fn reference_settings() -> solver_core::conic::Settings<f64> {
+    solver_core::conic::Settings {
+        tol_gap_abs: 1e-12,
+        tol_gap_rel: 1e-12,
+        tol_feas: 1e-12,
+        ..mpc::step_settings()
+    }
+}
+
+fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
+    assert_eq!(a.len(), b.len());
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}
+
+fn runtime(horizon: usize) -> Box<dyn StepSolver> {
+    match horizon {
+        10 => Box::new(RiccatiStep::<9>::new()),
+        20 => Box::new(RiccatiStep::<19>::new()),
+        30 => Box::new(RiccatiStep::<29>::new()),
+        _ => unreachable!("no instance for N = {horizon}"),
+    }
+}
 
 #[test]
-fn quick() {
-    let mut s = RiccatiStep::<19>::new();
+fn cold_hover_solve_matches_the_published_optimum_and_clarabel() {
+    for (horizon, j_star, u0_star, active) in COLD {
+        let mut ours = runtime(horizon);
+        let refs = vec![mpc::HOVER_REFERENCE; horizon - 1];
+        let out = ours.step(&mpc::HOVER_X0, &refs);
+        assert_eq!(out.status, Status::Solved, "N = {horizon}");
+        let constant = mpc::reference_constant(horizon, &mpc::HOVER_REFERENCE);
+        let j = out.objective + constant;
+        assert!(
+            (j - j_star).abs() < 1e-4,
+            "N = {horizon}: J = {j} against {j_star}"
+        );
+        assert!(
+            max_abs_diff(&out.u0, &u0_star) < 1e-6,
+            "N = {horizon}: u0 = {:?} against {u0_star:?}",
+            out.u0
+        );
+        let (on_bound, inputs) = mpc::active_input_bounds(horizon, ours.solution(), 1e-5);
+        assert_eq!(on_bound, active, "N = {horizon}: active input bounds");
+        assert_eq!(inputs, NU * (horizon - 1));
+
+        let reference = clarabel_ref::solve_with(&mpc::hover_qp(horizon), &reference_settings());
+        assert_eq!(reference.status, solver_core::conic::Status::Solved);
+        let dz = max_abs_diff(ours.solution(), &reference.x);
+        assert!(dz < 1e-6, "N = {horizon}: max |z - z_clarabel| = {dz:e}");
+        assert!((reference.objective - out.objective).abs() < 1e-6 * j_star);
+    }
+}
+
+#[test]
+fn generated_crate_holds_the_problem_data_and_solves_like_the_runtime() {
+    for i in 0..NX {
+        for j in 0..NX {
+            assert_eq!(linear_mpc_riccati::A[i][j], A[i][j]);
+            let q = if i == j { Q_DIAG[i] } else { 0.0 };
+            assert_eq!(linear_mpc_riccati::Q[i][j], q);
+            assert_eq!(linear_mpc_riccati::Q_TERMINAL[i][j], q);
+        }
+        assert_eq!(linear_mpc_riccati::B[i], B[i]);
+        assert_eq!(linear_mpc_riccati::X_BOUNDS.lower[i], Some(-X_MAX));
+        assert_eq!(linear_mpc_riccati::X_BOUNDS.upper[i], Some(X_MAX));
+    }
+    for i in 0..NU {
+        for j in 0..NU {
+            let r = if i == j { R_DIAG[i] } else { 0.0 };
+            assert_eq!(linear_mpc_riccati::R[i][j], r);
+        }
+        assert_eq!(linear_mpc_riccati::U_BOUNDS.lower[i], Some(-U_MAX));
+        assert_eq!(linear_mpc_riccati::U_BOUNDS.upper[i], Some(U_MAX));
+    }
+    assert_eq!(GENERATED_RICCATI_HORIZON, 20);
+
     let refs = vec![mpc::HOVER_REFERENCE; 19];
-    let out = s.step(&mpc::HOVER_X0, &refs);
+    let mut generated = GeneratedRiccatiStep::new();
+    let a = generated.step(&mpc::HOVER_X0, &refs);
+    let mut host = RiccatiStep::<19>::new();
+    let b = host.step(&mpc::HOVER_X0, &refs);
+    assert_eq!(a.status, Status::Solved);
+    assert_eq!(a.iterations, b.iterations);
+    assert_eq!(generated.solution(), host.solution());
+
+    // the crate's own settings (1e-8) solve it too, to the published J*
+    let mut default = GeneratedRiccatiStep::with_crate_settings();
+    let c = default.step(&mpc::HOVER_X0, &refs);
+    assert_eq!(c.status, Status::Solved);
     let constant = mpc::reference_constant(20, &mpc::HOVER_REFERENCE);
-    println!("{:?} {} {:?}", out.status, out.objective + constant, out.u0);
-    let reference = clarabel_ref::solve_with(&mpc::hover_qp(20), &mpc::step_settings());
-    let dz = s
-        .solution()
+    assert!((c.objective + constant - 4004.949602).abs() < 1e-3);
+    assert!(c.iterations <= a.iterations);
+}
+
+/// Runs `ours` and, at every step and for the same measured state and
+/// window, Clarabel at 1e-12; records the largest input difference.
+struct Checked<S> {
+    ours: S,
+    clarabel: ClarabelStep,
+    worst_du: f64,
+}
+
+impl<S: StepSolver> StepSolver for Checked<S> {
+    fn horizon(&self) -> usize {
+        self.ours.horizon()
+    }
+
+    fn step(&mut self, x0: &[f64; NX], refs: &[[f64; NX]]) -> StepOutcome {
+        let ours = self.ours.step(x0, refs);
+        let theirs = self.clarabel.step(x0, refs);
+        assert_eq!(theirs.status, Status::Solved, "Clarabel step");
+        self.worst_du = self.worst_du.max(max_abs_diff(&ours.u0, &theirs.u0));
+        ours
+    }
+
+    fn solution(&self) -> &[f64] {
+        self.ours.solution()
+    }
+}
+
+/// Ideal closed-loop position RMS of `linear_mpc.md` (exact canonical MPC).
+fn ideal_rms(horizon: usize, scenario: Scenario) -> f64 {
+    let row = match horizon {
+        10 => [0.4427, 0.5803, 1.5958],
+        20 => [0.0547, 0.2012, 0.6864],
+        30 => [0.0513, 0.1494, 0.6830],
+        _ => unreachable!("no published figure for N = {horizon}"),
+    };
+    match scenario {
+        Scenario::Fig8v => row[0],
+        Scenario::Fig8 => row[1],
+        Scenario::Hover => row[2],
+    }
+}
+
+/// Closed loop of `ours` on `scenario`; returns the largest
+/// `|u0 - u0_clarabel|` and the iteration counts.
+fn check_closed_loop<S: StepSolver>(ours: S, scenario: Scenario, du_tol: f64) -> Vec<usize> {
+    let horizon = ours.horizon();
+    let mut solver = Checked {
+        ours,
+        clarabel: ClarabelStep::new(horizon, &reference_settings()).expect("Clarabel setup"),
+        worst_du: 0.0,
+    };
+    let run = simulate(&mut solver, scenario, STEPS);
+    let name = scenario.name();
+    assert_eq!(run.steps.len(), STEPS);
+    for (k, s) in run.steps.iter().enumerate() {
+        assert_eq!(s.status, Status::Solved, "N = {horizon} {name}: step {k}");
+    }
+    assert!(
+        solver.worst_du < du_tol,
+        "N = {horizon} {name}: max |u0 - u0_clarabel| = {:e}",
+        solver.worst_du
+    );
+    let ideal = ideal_rms(horizon, scenario);
+    assert!(
+        (run.tracking_rms - ideal).abs() < 1e-3,
+        "N = {horizon} {name}: tracking RMS {} against {ideal}",
+        run.tracking_rms
+    );
+    for s in &run.steps {
+        assert!(s.u0.iter().all(|u| u.abs() <= U_MAX + 1e-9));
+    }
+    let saturated = run
+        .steps
         .iter()
-        .zip(&reference.x)
-        .map(|(a, b)| (a - b).abs())
-        .fold(0.0, f64::max);
-    println!("dz {dz:e}");
-    assert_eq!(out.status, Status::Solved);
-    let _ = NU;
+        .flat_map(|s| s.u0)
+        .filter(|u| u.abs() > U_MAX - 1e-6)
+        .count();
+    let fraction = saturated as f64 / (NU * STEPS) as f64;
+    match scenario {
+        Scenario::Fig8v | Scenario::Fig8 => assert_eq!(saturated, 0, "{name}"),
+        Scenario::Hover => assert!(
+            (0.06..=0.09).contains(&fraction),
+            "N = {horizon} hover: {fraction} of the inputs on a bound"
+        ),
+    }
+    run.steps.iter().map(|s| s.iterations).collect()
+}
+
+#[test]
+fn generated_crate_closed_loop_fig8v() {
+    let it = check_closed_loop(GeneratedRiccatiStep::new(), Scenario::Fig8v, 1e-6);
+    assert!(it.iter().all(|&n| n <= 10), "{it:?}");
+}
+
+#[test]
+fn generated_crate_closed_loop_fig8() {
+    check_closed_loop(GeneratedRiccatiStep::new(), Scenario::Fig8, 1e-6);
+}
+
+#[test]
+fn generated_crate_closed_loop_hover_recovery() {
+    let it = check_closed_loop(GeneratedRiccatiStep::new(), Scenario::Hover, 1e-6);
+    assert!(it.iter().all(|&n| n <= 20), "{it:?}");
+}
+
+#[test]
+fn runtime_closed_loops_at_horizons_10_and_30() {
+    for scenario in Scenario::ALL {
+        check_closed_loop(RiccatiStep::<9>::new(), scenario, 1e-5);
+        check_closed_loop(RiccatiStep::<29>::new(), scenario, 1e-5);
+    }
+}
+
+/// The hover problem with affine terms `c_k` and with the state bounds
+/// absent (they are inactive at its optimum), against Clarabel on the same
+/// data.
+#[test]
+fn affine_dynamics_and_absent_bounds_match_clarabel() {
+    const H: usize = 19;
+    let mut c = [[0.0; NX]; H];
+    for (k, ck) in c.iter_mut().enumerate() {
+        for (i, v) in ck.iter_mut().enumerate() {
+            *v = 1e-3 * ((k * NX + i) as f64 * 0.7).sin();
+        }
+    }
+    let mut problem = mpc::hover_qp(H + 1);
+    for (k, ck) in c.iter().enumerate() {
+        for (i, v) in ck.iter().enumerate() {
+            problem.b[k * NX + i] += v;
+        }
+    }
+    let reference = clarabel_ref::solve_with(&problem, &reference_settings());
+    assert_eq!(reference.status, solver_core::conic::Status::Solved);
+
+    let mut m = model::<f64>();
+    m.x_bounds = Bounds::NONE;
+    // absent lower bounds on the inputs: the optimum has none active
+    let (_, inputs) = mpc::active_input_bounds(H + 1, &reference.x, 1e-5);
+    assert_eq!(inputs, NU * H);
+    let lower_active = (0..H)
+        .flat_map(|k| (0..NU).map(move |i| (k, i)))
+        .any(|(k, i)| (reference.x[mpc::u_index(k) + i] + U_MAX).abs() < 1e-5);
+    if !lower_active {
+        m.u_bounds.lower = [None; NU];
+    }
+    let mut solver = Box::new(Solver::<f64, NX, NU, H>::new(m, step_settings()));
+    let refs = vec![mpc::HOVER_REFERENCE; H];
+    set_step_data(&mut solver, &mpc::HOVER_X0, &refs);
+    *solver.affine_mut() = c;
+    let info = solver.solve();
+    assert_eq!(info.status, Status::Solved);
+    let mut z = Vec::new();
+    decision_vector(&solver, &mut z);
+    let dz = max_abs_diff(&z, &reference.x);
+    assert!(dz < 1e-6, "max |z - z_clarabel| = {dz:e}");
+    // absent bounds have no multiplier
+    let (zu, zl) = solver.state_bound_multipliers();
+    assert!(zu.iter().chain(zl).flatten().all(|v| *v == 0.0));
+}
+
+fn hover_solver<const H: usize>() -> Box<Solver<f64, NX, NU, H>> {
+    let mut s = Box::new(Solver::new(model::<f64>(), step_settings()));
+    let refs = vec![mpc::HOVER_REFERENCE; H];
+    set_step_data(&mut s, &mpc::HOVER_X0, &refs);
+    s
+}
+
+#[test]
+fn bad_input_gives_invalid_input() {
+    let mut s = hover_solver::<9>();
+    assert_eq!(s.solve().status, Status::Solved);
+
+    s.x0_mut()[3] = f64::NAN;
+    assert_eq!(s.solve().status, Status::InvalidInput);
+    assert!(s.inputs().iter().flatten().all(|v| *v == 0.0));
+    s.x0_mut()[3] = 0.2;
+    assert_eq!(s.solve().status, Status::Solved);
+
+    s.q_lin_mut()[4][2] = f64::INFINITY;
+    assert_eq!(s.solve().status, Status::InvalidInput);
+    s.q_lin_mut()[4][2] = 0.0;
+
+    s.model_mut().a[0][4] = f64::NEG_INFINITY;
+    assert_eq!(s.solve().status, Status::InvalidInput);
+    s.model_mut().a[0][4] = A[0][4];
+
+    s.model_mut().u_bounds.lower[1] = Some(0.6);
+    assert_eq!(s.solve().status, Status::InvalidInput);
+    s.model_mut().u_bounds.lower[1] = Some(-U_MAX);
+
+    s.model_mut().x_bounds.upper[5] = Some(f64::NAN);
+    assert_eq!(s.solve().status, Status::InvalidInput);
+    s.model_mut().x_bounds.upper[5] = Some(X_MAX);
+
+    s.model_mut().q[0][1] = 1.0;
+    assert_eq!(s.solve().status, Status::InvalidInput);
+    s.model_mut().q[0][1] = 0.0;
+
+    s.settings_mut().max_step_fraction = 0.0;
+    assert_eq!(s.solve().status, Status::InvalidInput);
+    s.settings_mut().max_step_fraction = 0.99;
+
+    assert_eq!(s.solve().status, Status::Solved);
+}
+
+#[test]
+fn statuses_for_limits_infeasibility_and_indefinite_weights() {
+    let mut s = hover_solver::<19>();
+    s.settings_mut().max_iter = 2;
+    let info = s.solve();
+    assert_eq!(info.status, Status::MaxIterations);
+    assert_eq!(info.iterations, 2);
+    s.settings_mut().max_iter = 100;
+
+    // x-velocity 300 m/s: x_1 = 6 m whatever the input, above the 5 m bound
+    s.x0_mut()[6] = 300.0;
+    let info = s.solve();
+    assert_eq!(info.status, Status::PrimalInfeasible, "{info:?}");
+    s.x0_mut()[6] = 0.1;
+
+    // an indefinite input weight with no input bounds: the Riccati block
+    // B'PB + R is not positive definite
+    s.model_mut().u_bounds = Bounds::NONE;
+    for i in 0..NU {
+        s.model_mut().r[i][i] = -1e3;
+    }
+    assert_eq!(s.solve().status, Status::NumericalError);
+}
+
+/// Single precision: the f32 solver at its settings (1e-5) solves the
+/// cold problem (every variable within 5e-4 of Clarabel's double-precision
+/// answer) and every step of the saturated hover recovery, its inputs
+/// within 1e-2 of Clarabel's (measured 6.0e-3: f32 resolves about 1e-7 of
+/// the cost's scale, and the cost is flat along weakly active bounds).
+#[test]
+fn single_precision_converges_with_a_looser_tolerance() {
+    let mut s = Box::new(Solver::<f32, NX, NU, 19>::new(
+        model::<f32>(),
+        Settings::single_precision(),
+    ));
+    let refs = vec![mpc::HOVER_REFERENCE; 19];
+    set_step_data(&mut s, &mpc::HOVER_X0, &refs);
+    let info = s.solve();
+    assert_eq!(info.status, Status::Solved, "{info:?}");
+    let mut z = Vec::new();
+    decision_vector(&s, &mut z);
+    let reference = clarabel_ref::solve_with(&mpc::hover_qp(20), &reference_settings());
+    let dz = max_abs_diff(&z, &reference.x);
+    assert!(dz < 5e-4, "max |z - z_clarabel| = {dz:e}");
+    let constant = mpc::reference_constant(20, &mpc::HOVER_REFERENCE);
+    let j = f64::from(info.objective) + constant;
+    assert!((j - 4004.949602).abs() < 1e-4 * 4004.95, "J = {j}");
+
+    // the hover recovery closed loop in f32, inputs checked step by step
+    let mut clarabel = ClarabelStep::new(20, &reference_settings()).expect("Clarabel setup");
+    let path = Scenario::Hover.path();
+    let mut x = Scenario::Hover.start();
+    let mut window = Vec::new();
+    let mut worst: f64 = 0.0;
+    for k in 0..STEPS {
+        host_tests::mpc::scenario::window(&path, k, 20, &mut window);
+        set_step_data(&mut s, &x, &window);
+        let info = s.solve();
+        assert_eq!(info.status, Status::Solved, "step {k}: {info:?}");
+        let u: Vec<f64> = s.first_input().iter().map(|v| f64::from(*v)).collect();
+        let theirs = clarabel.step(&x, &window);
+        worst = worst.max(max_abs_diff(&u, &theirs.u0));
+        x = mpc::propagate(&x, &theirs.u0);
+    }
+    assert!(worst < 1e-2, "max |u0 - u0_clarabel| in f32: {worst:e}");
 }

@@ -7,6 +7,7 @@
 //! trajgen solve FILE                    solve on the host through the solver-core runtime
 //! trajgen campaign PROBLEM --samples K  Monte Carlo campaign (registry name or FILE)
 //! trajgen socp solve|generate|regenerate
+//! trajgen mpc generate --input FILE --out DIR
 //! ```
 //!
 //! Exit codes: 0 on success, 1 when a solve, a verification or a campaign
@@ -138,6 +139,9 @@ enum Command {
     /// Conic programs in standard form (JSON): solve or generate a crate.
     #[command(subcommand)]
     Socp(codegen::socp::cli::SocpCommand),
+    /// Linear MPC problems: generate a Riccati interior-point crate.
+    #[command(subcommand)]
+    Mpc(codegen::mpc::cli::MpcCommand),
 }
 
 fn main() -> ExitCode {
@@ -193,6 +197,7 @@ fn main() -> ExitCode {
             run_campaign(&problem, &opts)
         }
         Command::Socp(cmd) => codegen::socp::cli::run(cmd),
+        Command::Mpc(cmd) => codegen::mpc::cli::run(cmd),
     }
 }
 

@@ -1,7 +1,7 @@
 //! The stage-wise Riccati interior-point method (`solver_core::lqip`) on
 //! the MPC problem, as a [`StepSolver`] of any horizon `H + 1`.
 
-use solver_core::lqip::{Bounds, Model, Settings, Solver, Status};
+use solver_core::lqip::{Bounds, Model, Settings, Solver};
 
 use super::step::{StepOutcome, StepSolver};
 use super::{A, B, NU, NX, Q_DIAG, R_DIAG, U_MAX, X_MAX, u_index, x_index};
@@ -43,13 +43,17 @@ pub fn model<T: solver_core::Float>() -> Model<T, NX, NU> {
     }
 }
 
-/// The per-step settings: every tolerance at `1e-10`, as the conic
-/// solver's [`super::step_settings`].
+/// The per-step settings: complementarity at `1e-11`, residuals at
+/// `1e-10`. In the saturated hover transient (N = 20) the inputs then lie
+/// within 9.7e-7 of the exact optimum (measured against the same solver at
+/// 1e-14, which Clarabel at 1e-12 matches to 5e-8); at `1e-10` they lie up
+/// to 6.4e-6 from it (Clarabel at 1e-10: 5.3e-6), for 14 % fewer
+/// iterations.
 pub fn step_settings() -> Settings<f64> {
     Settings {
         tol_feas: 1e-10,
-        tol_gap_abs: 1e-10,
-        tol_gap_rel: 1e-10,
+        tol_gap_abs: 1e-11,
+        tol_gap_rel: 1e-11,
         ..Settings::new()
     }
 }
@@ -123,11 +127,6 @@ pub fn decision_vector<T: solver_core::Float, const H: usize>(
     }
 }
 
-/// Converts the status (the same enum as the conic solver's).
-fn status(s: Status) -> Status {
-    s
-}
-
 impl<const H: usize> StepSolver for RiccatiStep<H> {
     fn horizon(&self) -> usize {
         H + 1
@@ -138,7 +137,77 @@ impl<const H: usize> StepSolver for RiccatiStep<H> {
         let info = self.solver.solve();
         decision_vector(&self.solver, &mut self.z);
         StepOutcome {
-            status: status(info.status),
+            status: info.status,
+            iterations: info.iterations,
+            objective: info.objective,
+            u0: self.solver.first_input(),
+        }
+    }
+
+    fn solution(&self) -> &[f64] {
+        &self.z
+    }
+}
+
+/// The committed generated crate `linear_mpc_riccati` (N = 20) as a
+/// [`StepSolver`], with its default settings tightened to the per-step
+/// tolerances ([`step_settings`]).
+pub struct GeneratedRiccatiStep {
+    solver: Box<linear_mpc_riccati::Solver>,
+    z: Vec<f64>,
+}
+
+/// Horizon of the generated crate `linear_mpc_riccati`.
+pub const GENERATED_RICCATI_HORIZON: usize = linear_mpc_riccati::HORIZON;
+
+impl GeneratedRiccatiStep {
+    /// The crate's solver with [`step_settings`].
+    pub fn new() -> Self {
+        Self::with_settings(step_settings())
+    }
+
+    /// The crate's solver with `settings`.
+    pub fn with_settings(settings: Settings<f64>) -> Self {
+        let mut solver = Box::new(linear_mpc_riccati::new_solver());
+        *solver.settings_mut() = settings;
+        GeneratedRiccatiStep {
+            solver,
+            z: Vec::new(),
+        }
+    }
+
+    /// The crate's solver with its own default settings (1e-8).
+    pub fn with_crate_settings() -> Self {
+        Self::with_settings(linear_mpc_riccati::SETTINGS)
+    }
+
+    /// The generated solver.
+    pub fn solver_mut(&mut self) -> &mut linear_mpc_riccati::Solver {
+        &mut self.solver
+    }
+}
+
+impl Default for GeneratedRiccatiStep {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl StepSolver for GeneratedRiccatiStep {
+    fn horizon(&self) -> usize {
+        GENERATED_RICCATI_HORIZON
+    }
+
+    fn step(&mut self, x0: &[f64; NX], refs: &[[f64; NX]]) -> StepOutcome {
+        let mut reference = [[0.0; NX]; linear_mpc_riccati::STAGES];
+        for (dst, r) in reference.iter_mut().zip(refs) {
+            *dst = *r;
+        }
+        self.solver.set_tracking(x0, &reference);
+        let info = self.solver.solve();
+        decision_vector(&self.solver, &mut self.z);
+        StepOutcome {
+            status: info.status,
             iterations: info.iterations,
             objective: info.objective,
             u0: self.solver.first_input(),

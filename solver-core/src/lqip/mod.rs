@@ -234,25 +234,75 @@ fn dot<T: Float, const N: usize>(x: &[T; N], y: &[T; N]) -> T {
     s
 }
 
-/// `M v` for a row-major `M` with `R` rows.
+/// `sum_j v_j m[j]`: `M v` for `m` the rows of `M'` (for a symmetric `M`,
+/// its own rows), `M' v` for `m` the rows of `M`. Row updates, so the
+/// compiler vectorizes them.
 #[inline(always)]
-fn mat_vec<T: Float, const R: usize, const C: usize>(m: &[[T; C]; R], v: &[T; C]) -> [T; R] {
+fn mul_rows<T: Float, const R: usize, const C: usize>(m: &[[T; R]; C], v: &[T; C]) -> [T; R] {
     let mut out = [T::ZERO; R];
-    for (o, row) in out.iter_mut().zip(m) {
-        *o = dot(row, v);
+    for (row, vj) in m.iter().zip(v) {
+        axpy(&mut out, *vj, row);
     }
     out
 }
 
-/// Infinity norm of a block array.
-fn norm_inf<T: Float, const C: usize>(m: &[[T; C]]) -> T {
-    let mut n = T::ZERO;
-    for row in m {
-        for v in row {
-            n = n.max(v.abs());
+/// Per-lane accumulators: `N` independent running maxima or sums, so the
+/// reductions over stages vectorize instead of forming one serial chain.
+#[derive(Clone, Copy)]
+struct Lanes<T, const N: usize> {
+    acc: [T; N],
+}
+
+impl<T: Float, const N: usize> Lanes<T, N> {
+    #[inline(always)]
+    fn new() -> Self {
+        Lanes { acc: [T::ZERO; N] }
+    }
+
+    /// Running maximum of `|v|`.
+    #[inline(always)]
+    fn max_abs(&mut self, v: &[T; N]) {
+        for (a, x) in self.acc.iter_mut().zip(v) {
+            *a = a.max(x.abs());
         }
     }
-    n
+
+    /// Adds `w x y` elementwise.
+    #[inline(always)]
+    fn add_product(&mut self, x: &[T; N], y: &[T; N], w: T) {
+        for ((a, xi), yi) in self.acc.iter_mut().zip(x).zip(y) {
+            *a += w * *xi * *yi;
+        }
+    }
+
+    /// Subtracts `x y` elementwise.
+    #[inline(always)]
+    fn sub_product(&mut self, x: &[T; N], y: &[T; N]) {
+        for ((a, xi), yi) in self.acc.iter_mut().zip(x).zip(y) {
+            *a -= *xi * *yi;
+        }
+    }
+
+    /// Largest lane.
+    #[inline(always)]
+    fn finish(&self) -> T {
+        self.acc.iter().fold(T::ZERO, |m, v| m.max(*v))
+    }
+
+    /// Sum of the lanes.
+    #[inline(always)]
+    fn total(&self) -> T {
+        self.acc.iter().fold(T::ZERO, |s, v| s + *v)
+    }
+}
+
+/// Infinity norm of a block array.
+fn norm_inf<T: Float, const C: usize>(m: &[[T; C]]) -> T {
+    let mut lanes = Lanes::<T, C>::new();
+    for row in m {
+        lanes.max_abs(row);
+    }
+    lanes.finish()
 }
 
 /// Infinity norm of a vector.

@@ -14,7 +14,7 @@
 //! `du_k = -L'^{-1}(Y_k dx_k + w_k)`, `dx_{k+1} = A dx_k + B du_k + e_k`;
 //! costates `dl_k = (Q_k + D^x_k) dx_k + gx_k + A' dl_{k+1}`.
 
-use super::{Model, axpy, dot, mat_vec};
+use super::{Model, axpy, dot, mul_rows};
 use crate::float::Float;
 
 /// The factor of one Newton system and its scratch blocks.
@@ -35,46 +35,72 @@ pub(crate) struct Riccati<T, const NX: usize, const NU: usize, const H: usize> {
     scratch_t: [[T; NX]; NX],
 }
 
-/// `A'` and `B'` of the model, kept beside it for row-oriented products.
+/// Derived model data: `A'`, `B'` for row-oriented products, and whether
+/// the weights are diagonal.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Transposed<T, const NX: usize, const NU: usize> {
     pub at: [[T; NX]; NX],
     pub bt: [[T; NX]; NU],
+    q_diagonal: bool,
+    q_terminal_diagonal: bool,
+}
+
+fn is_diagonal<T: Float, const N: usize>(m: &[[T; N]; N]) -> bool {
+    m.iter()
+        .enumerate()
+        .all(|(i, row)| row.iter().enumerate().all(|(j, v)| i == j || *v == T::ZERO))
 }
 
 impl<T: Float, const NX: usize, const NU: usize> Transposed<T, NX, NU> {
     pub const ZERO: Self = Transposed {
         at: [[T::ZERO; NX]; NX],
         bt: [[T::ZERO; NX]; NU],
+        q_diagonal: false,
+        q_terminal_diagonal: false,
     };
 
     pub fn set(&mut self, model: &Model<T, NX, NU>) {
         self.at = super::transpose(&model.a);
         self.bt = super::transpose(&model.b);
+        self.q_diagonal = is_diagonal(&model.q);
+        self.q_terminal_diagonal = is_diagonal(&model.q_terminal);
+    }
+
+    /// `Q_k x` (`Q_terminal x` when `terminal`).
+    #[inline(always)]
+    pub fn q_times(&self, model: &Model<T, NX, NU>, terminal: bool, x: &[T; NX]) -> [T; NX] {
+        let (q, diagonal) = if terminal {
+            (&model.q_terminal, self.q_terminal_diagonal)
+        } else {
+            (&model.q, self.q_diagonal)
+        };
+        if diagonal {
+            let mut out = [T::ZERO; NX];
+            for (i, (o, xi)) in out.iter_mut().zip(x).enumerate() {
+                *o = q[i][i] * *xi;
+            }
+            out
+        } else {
+            mul_rows(q, x)
+        }
     }
 }
 
 /// `out = A' M` with `at = A'`, skipping exact zeros of `A'`.
 #[inline(always)]
-fn at_times<T: Float, const NX: usize>(
+fn at_times<T: Float, const NX: usize, const C: usize>(
     at: &[[T; NX]; NX],
-    m: &[[T; NX]; NX],
-    out: &mut [[T; NX]; NX],
+    m: &[[T; C]; NX],
+    out: &mut [[T; C]; NX],
 ) {
     for (out_row, at_row) in out.iter_mut().zip(at) {
-        *out_row = [T::ZERO; NX];
+        *out_row = [T::ZERO; C];
         for (a, m_row) in at_row.iter().zip(m) {
             if *a != T::ZERO {
                 axpy(out_row, *a, m_row);
             }
         }
     }
-}
-
-/// `v' = A'v` with `at = A'`, skipping exact zeros.
-#[inline(always)]
-fn at_vec<T: Float, const NX: usize>(at: &[[T; NX]; NX], v: &[T; NX]) -> [T; NX] {
-    mat_vec(at, v)
 }
 
 /// Solves `L y = b` in place (`L` lower triangular, row-major).
@@ -158,41 +184,35 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize> Riccati<T, NX, 
         }
         for k in (0..H).rev() {
             // P = P_{k+1}
-            self.pe[k] = mat_vec(&self.p, &e[k]);
-            // Y0 = B'P (rows of P are its columns: P is symmetric)
-            let mut y0 = [[T::ZERO; NX]; NU];
-            for (y_row, bt_row) in y0.iter_mut().zip(&tr.bt) {
-                for (b, p_row) in bt_row.iter().zip(&self.p) {
-                    axpy(y_row, *b, p_row);
-                }
+            self.pe[k] = if e[k].iter().all(|v| *v == T::ZERO) {
+                [T::ZERO; NX]
+            } else {
+                mul_rows(&self.p, &e[k])
+            };
+            // PB (rows of P times B)
+            let mut pb = [[T::ZERO; NU]; NX];
+            for (pb_row, p_row) in pb.iter_mut().zip(&self.p) {
+                *pb_row = mul_rows(&model.b, p_row);
             }
             // Quu = R + D^u + B'PB
             let mut quu = model.r;
-            for (c, (q_row, y_row)) in quu.iter_mut().zip(&y0).enumerate() {
-                for (qd, bt_row) in q_row.iter_mut().zip(&tr.bt) {
-                    *qd += dot(y_row, bt_row);
+            for (c, (q_row, bt_row)) in quu.iter_mut().zip(&tr.bt).enumerate() {
+                for (b, pb_row) in bt_row.iter().zip(&pb) {
+                    axpy(q_row, *b, pb_row);
                 }
                 q_row[c] += du[k][c];
             }
             if !cholesky(&mut quu) {
                 return false;
             }
-            // Qux = B'PA = Y0 A, then Y = L^{-1} Qux
+            // Qux' = A'PB, then Y' = Qux' L'^{-1} (each row solves L y = qux)
+            let mut yt = [[T::ZERO; NU]; NX];
+            at_times(&tr.at, &pb, &mut yt);
             let mut y = [[T::ZERO; NX]; NU];
-            for (y_row, y0_row) in y.iter_mut().zip(&y0) {
-                for (v, a_row) in y0_row.iter().zip(&model.a) {
-                    axpy(y_row, *v, a_row);
-                }
-            }
-            for i in 0..NU {
-                for j in 0..i {
-                    let l = quu[i][j];
-                    let (done, rest) = y.split_at_mut(i);
-                    axpy(&mut rest[0], -l, &done[j]);
-                }
-                let inv = T::ONE / quu[i][i];
-                for v in y[i].iter_mut() {
-                    *v *= inv;
+            for (r, yt_row) in yt.iter_mut().enumerate() {
+                forward_sub(&quu, yt_row);
+                for (c, v) in yt_row.iter().enumerate() {
+                    y[c][r] = *v;
                 }
             }
             self.chol[k] = quu;
@@ -214,9 +234,9 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize> Riccati<T, NX, 
                 }
             }
             add_diag(&mut self.p, &dx[k - 1]);
-            for (r, p_row) in self.p.iter_mut().enumerate() {
-                for y_row in &y {
-                    axpy(p_row, -y_row[r], y_row);
+            for (p_row, yt_row) in self.p.iter_mut().zip(&yt) {
+                for (v, y_row) in yt_row.iter().zip(&y) {
+                    axpy(p_row, -*v, y_row);
                 }
             }
         }
@@ -246,14 +266,14 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize> Riccati<T, NX, 
             for (ti, pi) in t.iter_mut().zip(&p) {
                 *ti += *pi;
             }
-            let mut w = gu[k];
-            for (wi, bt_row) in w.iter_mut().zip(&tr.bt) {
-                *wi += dot(bt_row, &t);
+            let mut w = mul_rows(&model.b, &t);
+            for (wi, gi) in w.iter_mut().zip(&gu[k]) {
+                *wi += *gi;
             }
             forward_sub(&self.chol[k], &mut w);
             self.w[k] = w;
             if k > 0 {
-                let at_t = at_vec(&tr.at, &t);
+                let at_t = mul_rows(&model.a, &t);
                 p = gx[k - 1];
                 for (pi, v) in p.iter_mut().zip(&at_t) {
                     *pi += *v;
@@ -274,9 +294,10 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize> Riccati<T, NX, 
                 *vi = -*vi;
             }
             su[k] = v;
-            let mut next = mat_vec(&model.a, &prev);
-            for (ni, b_row) in next.iter_mut().zip(&model.b) {
-                *ni += dot(b_row, &v);
+            let mut next = mul_rows(&tr.at, &prev);
+            let bv = mul_rows(&tr.bt, &v);
+            for (ni, b) in next.iter_mut().zip(&bv) {
+                *ni += *b;
             }
             for (ni, ei) in next.iter_mut().zip(&e[k]) {
                 *ni += *ei;
@@ -286,16 +307,11 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize> Riccati<T, NX, 
         }
         let mut after = [T::ZERO; NX];
         for k in (0..H).rev() {
-            let q = if k + 1 == H {
-                &model.q_terminal
-            } else {
-                &model.q
-            };
-            let mut l = mat_vec(q, &sx[k]);
+            let mut l = tr.q_times(model, k + 1 == H, &sx[k]);
             for (((li, di), xi), gi) in l.iter_mut().zip(&dx[k]).zip(&sx[k]).zip(&gx[k]) {
                 *li += *di * *xi + *gi;
             }
-            let at_after = at_vec(&tr.at, &after);
+            let at_after = mul_rows(&model.a, &after);
             for (li, v) in l.iter_mut().zip(&at_after) {
                 *li += *v;
             }

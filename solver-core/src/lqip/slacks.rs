@@ -2,8 +2,9 @@
 //! stage vectors (`x_1..x_H` or `u_0..u_{H-1}`).
 //!
 //! Upper bound `v + s_u = ub`, lower bound `v - s_l = lb`, multipliers
-//! `z_u, z_l >= 0`. An absent bound keeps `s = z = 0` and takes no part in
-//! any sum.
+//! `z_u, z_l >= 0`. An absent bound has mask 0 and keeps `s = 1`, `z = 0`,
+//! zero residuals and a zero step, so every loop below is branch-free and
+//! the absent rows drop out of every sum.
 
 use super::Bounds;
 use crate::float::Float;
@@ -23,9 +24,15 @@ pub(crate) struct Slacks<T, const N: usize, const H: usize> {
     ru: [[T; N]; H],
     /// `lb - v + s_l`.
     rl: [[T; N]; H],
+    /// 1 where the upper (lower) bound is present, else 0.
+    mu: [T; N],
+    ml: [T; N],
+    /// Bound values, 0 where absent.
+    ub: [T; N],
+    lb: [T; N],
 }
 
-/// Largest `a <= 1` with `v + a dv >= 0`.
+/// Largest `a' <= a` with `v + a' dv >= 0`.
 #[inline(always)]
 fn ratio<T: Float>(v: T, dv: T, a: T) -> T {
     if dv < T::ZERO {
@@ -49,47 +56,40 @@ impl<T: Float, const N: usize, const H: usize> Slacks<T, N, H> {
         dzl: [[T::ZERO; N]; H],
         ru: [[T::ZERO; N]; H],
         rl: [[T::ZERO; N]; H],
+        mu: [T::ZERO; N],
+        ml: [T::ZERO; N],
+        ub: [T::ZERO; N],
+        lb: [T::ZERO; N],
     };
 
-    /// Initial point from the least-squares primal `v`: raw slacks
-    /// `s = h - Gv`, raw multipliers `-s`, each shifted by [`shift`].
-    pub fn init(&mut self, b: &Bounds<T, N>, v: &[[T; N]; H], s_shift: T, z_shift: T) {
-        for k in 0..H {
-            for i in 0..N {
-                if let Some(ub) = b.upper[i] {
-                    let s = ub - v[k][i];
-                    self.su[k][i] = s + s_shift;
-                    self.zu[k][i] = -s + z_shift;
-                } else {
-                    self.su[k][i] = T::ZERO;
-                    self.zu[k][i] = T::ZERO;
-                }
-                if let Some(lb) = b.lower[i] {
-                    let s = v[k][i] - lb;
-                    self.sl[k][i] = s + s_shift;
-                    self.zl[k][i] = -s + z_shift;
-                } else {
-                    self.sl[k][i] = T::ZERO;
-                    self.zl[k][i] = T::ZERO;
-                }
-            }
+    /// Takes the masks and values of `b`.
+    pub fn set_bounds(&mut self, b: &Bounds<T, N>) {
+        for i in 0..N {
+            (self.mu[i], self.ub[i]) = match b.upper[i] {
+                Some(v) => (T::ONE, v),
+                None => (T::ZERO, T::ZERO),
+            };
+            (self.ml[i], self.lb[i]) = match b.lower[i] {
+                Some(v) => (T::ONE, v),
+                None => (T::ZERO, T::ZERO),
+            };
         }
     }
 
-    /// Smallest raw slack `h - Gv` over the present bounds (`T::MAX` when
-    /// there is none).
-    pub fn min_raw(b: &Bounds<T, N>, v: &[[T; N]; H]) -> (T, T) {
+    /// Smallest raw slack `h - Gv` over the present bounds and the
+    /// smallest raw multiplier `-(h - Gv)` (`T::MAX` when there is none).
+    pub fn min_raw(&self, v: &[[T; N]; H]) -> (T, T) {
         let mut min_s = T::MAX;
         let mut min_z = T::MAX;
         for row in v {
             for i in 0..N {
-                if let Some(ub) = b.upper[i] {
-                    let s = ub - row[i];
+                if self.mu[i] > T::ZERO {
+                    let s = self.ub[i] - row[i];
                     min_s = min_s.min(s);
                     min_z = min_z.min(-s);
                 }
-                if let Some(lb) = b.lower[i] {
-                    let s = row[i] - lb;
+                if self.ml[i] > T::ZERO {
+                    let s = row[i] - self.lb[i];
                     min_s = min_s.min(s);
                     min_z = min_z.min(-s);
                 }
@@ -98,176 +98,142 @@ impl<T: Float, const N: usize, const H: usize> Slacks<T, N, H> {
         (min_s, min_z)
     }
 
-    /// Residuals of the bound rows at `v`; returns their infinity norm
-    /// and `|ub|, |lb|` norm; adds `z_u - z_l` to `rd` and returns the norm
-    /// of that term.
-    pub fn residuals(&mut self, b: &Bounds<T, N>, v: &[[T; N]; H], rd: &mut [[T; N]; H]) -> T {
-        let mut res = T::ZERO;
+    /// Initial point from the least-squares primal `v`: raw slacks
+    /// `s = h - Gv` and raw multipliers `-s`, shifted by `s_shift` and
+    /// `z_shift`.
+    pub fn init(&mut self, v: &[[T; N]; H], s_shift: T, z_shift: T) {
         for k in 0..H {
             for i in 0..N {
-                if let Some(ub) = b.upper[i] {
-                    let r = v[k][i] + self.su[k][i] - ub;
-                    self.ru[k][i] = r;
-                    res = res.max(r.abs());
-                    rd[k][i] += self.zu[k][i];
-                }
-                if let Some(lb) = b.lower[i] {
-                    let r = lb - v[k][i] + self.sl[k][i];
-                    self.rl[k][i] = r;
-                    res = res.max(r.abs());
-                    rd[k][i] -= self.zl[k][i];
-                }
+                let s = self.ub[i] - v[k][i];
+                self.su[k][i] = self.mu[i] * (s + s_shift - T::ONE) + T::ONE;
+                self.zu[k][i] = self.mu[i] * (z_shift - s);
+                let s = v[k][i] - self.lb[i];
+                self.sl[k][i] = self.ml[i] * (s + s_shift - T::ONE) + T::ONE;
+                self.zl[k][i] = self.ml[i] * (z_shift - s);
+                self.dsu[k][i] = T::ZERO;
+                self.dsl[k][i] = T::ZERO;
+                self.dzu[k][i] = T::ZERO;
+                self.dzl[k][i] = T::ZERO;
             }
         }
-        res
+    }
+
+    /// Residuals of the bound rows at `v` (their infinity norm is
+    /// returned); adds `z_u - z_l` to `rd`.
+    pub fn residuals(&mut self, v: &[[T; N]; H], rd: &mut [[T; N]; H]) -> T {
+        let mut res = [T::ZERO; N];
+        for k in 0..H {
+            for i in 0..N {
+                let ru = self.mu[i] * (v[k][i] + self.su[k][i] - self.ub[i]);
+                let rl = self.ml[i] * (self.lb[i] - v[k][i] + self.sl[k][i]);
+                self.ru[k][i] = ru;
+                self.rl[k][i] = rl;
+                res[i] = res[i].max(ru.abs()).max(rl.abs());
+                rd[k][i] += self.zu[k][i] - self.zl[k][i];
+            }
+        }
+        lane_max(&res)
     }
 
     /// `sum s z`, `sum ub z_u - lb z_l` (the bound part of `h'z`) and the
-    /// infinity norm of the slacks.
-    pub fn measures(&self, b: &Bounds<T, N>) -> (T, T, T) {
-        let mut gap = T::ZERO;
-        let mut hz = T::ZERO;
-        let mut s_norm = T::ZERO;
+    /// infinity norm of the present slacks.
+    pub fn measures(&self) -> (T, T, T) {
+        let mut gap = [T::ZERO; N];
+        let mut hz = [T::ZERO; N];
+        let mut s_norm = [T::ZERO; N];
         for k in 0..H {
             for i in 0..N {
-                if let Some(ub) = b.upper[i] {
-                    gap += self.su[k][i] * self.zu[k][i];
-                    hz += ub * self.zu[k][i];
-                    s_norm = s_norm.max(self.su[k][i]);
-                }
-                if let Some(lb) = b.lower[i] {
-                    gap += self.sl[k][i] * self.zl[k][i];
-                    hz -= lb * self.zl[k][i];
-                    s_norm = s_norm.max(self.sl[k][i]);
-                }
+                gap[i] += self.su[k][i] * self.zu[k][i] + self.sl[k][i] * self.zl[k][i];
+                hz[i] += self.ub[i] * self.zu[k][i] - self.lb[i] * self.zl[k][i];
+                s_norm[i] = s_norm[i]
+                    .max(self.mu[i] * self.su[k][i])
+                    .max(self.ml[i] * self.sl[k][i]);
             }
         }
-        (gap, hz, s_norm)
+        (lane_sum(&gap), lane_sum(&hz), lane_max(&s_norm))
     }
 
     /// Barrier diagonal `z_u / s_u + z_l / s_l`.
-    pub fn diagonal(&self, b: &Bounds<T, N>, d: &mut [[T; N]; H]) {
+    pub fn diagonal(&self, d: &mut [[T; N]; H]) {
         for k in 0..H {
             for i in 0..N {
-                let mut v = T::ZERO;
-                if b.upper[i].is_some() {
-                    v += self.zu[k][i] / self.su[k][i];
-                }
-                if b.lower[i].is_some() {
-                    v += self.zl[k][i] / self.sl[k][i];
-                }
-                d[k][i] = v;
+                d[k][i] = self.zu[k][i] / self.su[k][i] + self.zl[k][i] / self.sl[k][i];
             }
         }
     }
 
-    /// Complementarity residuals `s z - sigma_mu` (plus `ds dz` of the
-    /// stored step when `corrector`), for one entry.
-    #[inline(always)]
-    fn rc(&self, k: usize, i: usize, sigma_mu: T, corrector: bool) -> (T, T) {
-        let mut cu = self.su[k][i] * self.zu[k][i] - sigma_mu;
-        let mut cl = self.sl[k][i] * self.zl[k][i] - sigma_mu;
-        if corrector {
-            cu += self.dsu[k][i] * self.dzu[k][i];
-            cl += self.dsl[k][i] * self.dzl[k][i];
-        }
-        (cu, cl)
-    }
-
     /// Writes the Newton system's linear term `g = rd + (z_u r_u - rc_u) / s_u
-    /// - (z_l r_l - rc_l) / s_l`.
-    pub fn linear_term(
-        &self,
-        b: &Bounds<T, N>,
-        rd: &[[T; N]; H],
-        sigma_mu: T,
-        corrector: bool,
-        g: &mut [[T; N]; H],
-    ) {
+    /// - (z_l r_l - rc_l) / s_l`, with `rc = s z - sigma_mu` (plus `ds dz`
+    /// of the stored step when `corrector`) on the present rows.
+    pub fn linear_term(&self, rd: &[[T; N]; H], sigma_mu: T, corrector: bool, g: &mut [[T; N]; H]) {
+        let c = if corrector { T::ONE } else { T::ZERO };
         for k in 0..H {
             for i in 0..N {
-                let (cu, cl) = self.rc(k, i, sigma_mu, corrector);
-                let mut v = rd[k][i];
-                if b.upper[i].is_some() {
-                    v += (self.zu[k][i] * self.ru[k][i] - cu) / self.su[k][i];
-                }
-                if b.lower[i].is_some() {
-                    v -= (self.zl[k][i] * self.rl[k][i] - cl) / self.sl[k][i];
-                }
-                g[k][i] = v;
+                let cu = self.su[k][i] * self.zu[k][i] + c * self.dsu[k][i] * self.dzu[k][i]
+                    - self.mu[i] * sigma_mu;
+                let cl = self.sl[k][i] * self.zl[k][i] + c * self.dsl[k][i] * self.dzl[k][i]
+                    - self.ml[i] * sigma_mu;
+                g[k][i] = rd[k][i] + (self.zu[k][i] * self.ru[k][i] - cu) / self.su[k][i]
+                    - (self.zl[k][i] * self.rl[k][i] - cl) / self.sl[k][i];
             }
         }
     }
 
     /// Slack and multiplier steps for the primal step `dv` (same
     /// `sigma_mu` and `corrector` as [`Slacks::linear_term`]).
-    pub fn recover(&mut self, b: &Bounds<T, N>, dv: &[[T; N]; H], sigma_mu: T, corrector: bool) {
+    pub fn recover(&mut self, dv: &[[T; N]; H], sigma_mu: T, corrector: bool) {
+        let c = if corrector { T::ONE } else { T::ZERO };
         for k in 0..H {
             for i in 0..N {
-                let (cu, cl) = self.rc(k, i, sigma_mu, corrector);
-                if b.upper[i].is_some() {
-                    let ds = -self.ru[k][i] - dv[k][i];
-                    self.dzu[k][i] = (-cu - self.zu[k][i] * ds) / self.su[k][i];
-                    self.dsu[k][i] = ds;
-                }
-                if b.lower[i].is_some() {
-                    let ds = -self.rl[k][i] + dv[k][i];
-                    self.dzl[k][i] = (-cl - self.zl[k][i] * ds) / self.sl[k][i];
-                    self.dsl[k][i] = ds;
-                }
+                let cu = self.su[k][i] * self.zu[k][i] + c * self.dsu[k][i] * self.dzu[k][i]
+                    - self.mu[i] * sigma_mu;
+                let cl = self.sl[k][i] * self.zl[k][i] + c * self.dsl[k][i] * self.dzl[k][i]
+                    - self.ml[i] * sigma_mu;
+                let dsu = self.mu[i] * (-self.ru[k][i] - dv[k][i]);
+                let dsl = self.ml[i] * (-self.rl[k][i] + dv[k][i]);
+                self.dzu[k][i] = (-cu - self.zu[k][i] * dsu) / self.su[k][i];
+                self.dzl[k][i] = (-cl - self.zl[k][i] * dsl) / self.sl[k][i];
+                self.dsu[k][i] = dsu;
+                self.dsl[k][i] = dsl;
             }
         }
     }
 
     /// Largest step `a <= amax` keeping every slack and multiplier
     /// nonnegative.
-    pub fn max_step(&self, b: &Bounds<T, N>, amax: T) -> T {
-        let mut a = amax;
+    pub fn max_step(&self, amax: T) -> T {
+        let mut a = [amax; N];
         for k in 0..H {
             for i in 0..N {
-                if b.upper[i].is_some() {
-                    a = ratio(self.su[k][i], self.dsu[k][i], a);
-                    a = ratio(self.zu[k][i], self.dzu[k][i], a);
-                }
-                if b.lower[i].is_some() {
-                    a = ratio(self.sl[k][i], self.dsl[k][i], a);
-                    a = ratio(self.zl[k][i], self.dzl[k][i], a);
-                }
+                a[i] = ratio(self.su[k][i], self.dsu[k][i], a[i]);
+                a[i] = ratio(self.zu[k][i], self.dzu[k][i], a[i]);
+                a[i] = ratio(self.sl[k][i], self.dsl[k][i], a[i]);
+                a[i] = ratio(self.zl[k][i], self.dzl[k][i], a[i]);
             }
         }
-        a
+        a.iter().fold(amax, |m, v| m.min(*v))
     }
 
     /// `sum (s + a ds)(z + a dz)`.
-    pub fn gap_after(&self, b: &Bounds<T, N>, a: T) -> T {
-        let mut g = T::ZERO;
+    pub fn gap_after(&self, a: T) -> T {
+        let mut g = [T::ZERO; N];
         for k in 0..H {
             for i in 0..N {
-                if b.upper[i].is_some() {
-                    g +=
-                        (self.su[k][i] + a * self.dsu[k][i]) * (self.zu[k][i] + a * self.dzu[k][i]);
-                }
-                if b.lower[i].is_some() {
-                    g +=
-                        (self.sl[k][i] + a * self.dsl[k][i]) * (self.zl[k][i] + a * self.dzl[k][i]);
-                }
+                g[i] += (self.su[k][i] + a * self.dsu[k][i]) * (self.zu[k][i] + a * self.dzu[k][i])
+                    + (self.sl[k][i] + a * self.dsl[k][i]) * (self.zl[k][i] + a * self.dzl[k][i]);
             }
         }
-        g
+        lane_sum(&g)
     }
 
     /// Takes the step `a`.
-    pub fn update(&mut self, b: &Bounds<T, N>, a: T) {
+    pub fn update(&mut self, a: T) {
         for k in 0..H {
             for i in 0..N {
-                if b.upper[i].is_some() {
-                    self.su[k][i] += a * self.dsu[k][i];
-                    self.zu[k][i] += a * self.dzu[k][i];
-                }
-                if b.lower[i].is_some() {
-                    self.sl[k][i] += a * self.dsl[k][i];
-                    self.zl[k][i] += a * self.dzl[k][i];
-                }
+                self.su[k][i] += a * self.dsu[k][i];
+                self.zu[k][i] += a * self.dzu[k][i];
+                self.sl[k][i] += a * self.dsl[k][i];
+                self.zl[k][i] += a * self.dzl[k][i];
             }
         }
     }
@@ -277,4 +243,12 @@ impl<T: Float, const N: usize, const H: usize> Slacks<T, N, H> {
 /// every entry is at least 1, else `1 - min`, so that the smallest becomes 1.
 pub(crate) fn shift<T: Float>(min: T) -> T {
     if min >= T::ONE { T::ZERO } else { T::ONE - min }
+}
+
+fn lane_max<T: Float, const N: usize>(v: &[T; N]) -> T {
+    v.iter().fold(T::ZERO, |m, x| m.max(*x))
+}
+
+fn lane_sum<T: Float, const N: usize>(v: &[T; N]) -> T {
+    v.iter().fold(T::ZERO, |s, x| s + *x)
 }

@@ -2,7 +2,7 @@
 
 use super::riccati::{Riccati, Transposed};
 use super::slacks::{Slacks, shift};
-use super::{Info, Model, Settings, Status, dot, mat_vec, norm_inf, norm_inf_vec};
+use super::{Info, Lanes, Model, Settings, Status, mul_rows, norm_inf, norm_inf_vec};
 use crate::float::Float;
 
 /// The solver of one model with `H` stages (`H = N - 1` inputs), holding
@@ -14,6 +14,8 @@ pub struct Solver<T, const NX: usize, const NU: usize, const H: usize> {
     model: Model<T, NX, NU>,
     settings: Settings<T>,
     x0: [T; NX],
+    /// `A x_0`, fixed during a solve.
+    ax0: [T; NX],
     q_lin: [[T; NX]; H],
     r_lin: [[T; NU]; H],
     c: [[T; NX]; H],
@@ -58,6 +60,7 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize> Solver<T, NX, N
             model,
             settings,
             x0: [T::ZERO; NX],
+            ax0: [T::ZERO; NX],
             q_lin: [[T::ZERO; NX]; H],
             r_lin: [[T::ZERO; NU]; H],
             c: [[T::ZERO; NX]; H],
@@ -115,6 +118,25 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize> Solver<T, NX, N
     /// + c_k`.
     pub fn affine_mut(&mut self) -> &mut [[T; NX]; H] {
         &mut self.c
+    }
+
+    /// Sets the data of a tracking step: the measured state `x_0` and the
+    /// linear state costs `q_{k+1} = -Q_{k+1} ref[k]` (`Q_terminal` for the
+    /// last), so the objective is `sum 1/2 (x_k - ref)'Q_k(x_k - ref)` up to
+    /// a constant. The input costs and affine terms are left as they are.
+    pub fn set_tracking(&mut self, x0: &[T; NX], reference: &[[T; NX]; H]) {
+        self.x0 = *x0;
+        for (k, (q, r)) in self.q_lin.iter_mut().zip(reference).enumerate() {
+            let w = if k + 1 == H {
+                &self.model.q_terminal
+            } else {
+                &self.model.q
+            };
+            let qr = mul_rows(w, r);
+            for (dst, v) in q.iter_mut().zip(&qr) {
+                *dst = -*v;
+            }
+        }
     }
 
     /// States `x_1..x_H` of the last solve (entry `k` is `x_{k+1}`).
@@ -197,6 +219,8 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize> Solver<T, NX, N
             return Info::invalid();
         }
         self.tr.set(&self.model);
+        self.xs.set_bounds(&self.model.x_bounds);
+        self.us.set_bounds(&self.model.u_bounds);
         let m = H * (self.model.x_bounds.count() + self.model.u_bounds.count());
         let mut info = Info {
             status: Status::MaxIterations,
@@ -212,10 +236,17 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize> Solver<T, NX, N
         }
         let st = self.settings;
         let f = st.max_step_fraction;
+        let bounds_norm =
+            bound_values_norm(&self.model.x_bounds).max(bound_values_norm(&self.model.u_bounds));
+        let data_norm = T::ONE
+            .max(bounds_norm)
+            .max(norm_inf(&self.c))
+            .max(norm_inf_vec(&self.ax0));
+        let q_norm = norm_inf(&self.q_lin).max(norm_inf(&self.r_lin));
         for iteration in 0..=st.max_iter {
-            let r = self.residuals();
-            let (gap_x, hz_x, s_x) = self.xs.measures(&self.model.x_bounds);
-            let (gap_u, hz_u, s_u) = self.us.measures(&self.model.u_bounds);
+            let r = self.residuals(data_norm, q_norm);
+            let (gap_x, hz_x, s_x) = self.xs.measures();
+            let (gap_u, hz_u, s_u) = self.us.measures();
             let gap = gap_x + gap_u;
             let primal_scale = r.primal_scale.max(s_x).max(s_u);
             let res_primal = r.primal / primal_scale;
@@ -256,8 +287,8 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize> Solver<T, NX, N
             } else {
                 T::ZERO
             };
-            self.xs.diagonal(&self.model.x_bounds, &mut self.dx);
-            self.us.diagonal(&self.model.u_bounds, &mut self.du);
+            self.xs.diagonal(&mut self.dx);
+            self.us.diagonal(&mut self.du);
             if !self
                 .kkt
                 .factor(&self.model, &self.tr, &self.dx, &self.du, &self.e)
@@ -269,9 +300,8 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize> Solver<T, NX, N
             self.newton_step(T::ZERO, false);
             let a_aff = self.max_step(T::ONE);
             let sigma = if m > 0 && mu > T::ZERO {
-                let mu_aff = (self.xs.gap_after(&self.model.x_bounds, a_aff)
-                    + self.us.gap_after(&self.model.u_bounds, a_aff))
-                    / T::from_usize(m);
+                let mu_aff =
+                    (self.xs.gap_after(a_aff) + self.us.gap_after(a_aff)) / T::from_usize(m);
                 let ratio = (mu_aff / mu).max(T::ZERO).min(T::ONE);
                 ratio * ratio * ratio
             } else {
@@ -323,10 +353,10 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize> Solver<T, NX, N
                 self.gu[k][i] = g;
             }
         }
+        self.ax0 = mul_rows(&self.tr.at, &self.x0);
         self.e = self.c;
         if let Some(e0) = self.e.first_mut() {
-            let ax0 = mat_vec(&self.model.a, &self.x0);
-            for (e, v) in e0.iter_mut().zip(&ax0) {
+            for (e, v) in e0.iter_mut().zip(&self.ax0) {
                 *e += *v;
             }
         }
@@ -347,109 +377,98 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize> Solver<T, NX, N
             &mut self.u,
             &mut self.lam,
         );
-        let (sx, zx) = Slacks::min_raw(&xb, &self.x);
-        let (su, zu) = Slacks::min_raw(&ub, &self.u);
+        let (sx, zx) = self.xs.min_raw(&self.x);
+        let (su, zu) = self.us.min_raw(&self.u);
         let s_shift = shift(sx.min(su));
         let z_shift = shift(zx.min(zu));
-        self.xs.init(&xb, &self.x, s_shift, z_shift);
-        self.us.init(&ub, &self.u, s_shift, z_shift);
+        self.xs.init(&self.x, s_shift, z_shift);
+        self.us.init(&self.u, s_shift, z_shift);
         true
     }
 
     /// Dynamics residuals `e`, dual residuals `rdx`, `rdu`, the bound
-    /// residuals (inside the slacks) and their norms.
-    fn residuals(&mut self) -> Residuals<T> {
+    /// residuals (inside the slacks) and their norms; `data_norm` is
+    /// `max(1, |b|, |bounds|)` and `q_norm` is `|q|`, both fixed during a
+    /// solve.
+    fn residuals(&mut self, data_norm: T, q_norm: T) -> Residuals<T> {
         let model = &self.model;
-        let mut primal = T::ZERO;
-        let mut b_norm = T::ZERO;
-        let mut b_nu = T::ZERO;
+        let mut primal = Lanes::new();
+        let mut b_nu = Lanes::<T, NX>::new();
         let mut prev = self.x0;
         for k in 0..H {
-            let mut e = mat_vec(&model.a, &prev);
-            for (ei, b_row) in e.iter_mut().zip(&model.b) {
-                *ei += dot(b_row, &self.u[k]);
+            let mut e = mul_rows(&self.tr.at, &prev);
+            let bu = mul_rows(&self.tr.bt, &self.u[k]);
+            for (((ei, v), ci), xi) in e.iter_mut().zip(&bu).zip(&self.c[k]).zip(&self.x[k]) {
+                *ei += *v + *ci - *xi;
             }
-            let mut b = self.c[k];
-            if k == 0 {
-                let ax0 = mat_vec(&model.a, &self.x0);
-                for (bi, v) in b.iter_mut().zip(&ax0) {
-                    *bi += *v;
-                }
-            }
-            b_norm = b_norm.max(norm_inf_vec(&b));
-            b_nu -= dot(&self.lam[k], &b);
-            for ((ei, ci), xi) in e.iter_mut().zip(&self.c[k]).zip(&self.x[k]) {
-                *ei += *ci - *xi;
-                primal = primal.max(ei.abs());
-            }
+            primal.max_abs(&e);
+            b_nu.sub_product(&self.lam[k], &self.c[k]);
             self.e[k] = e;
             prev = self.x[k];
+        }
+        if let Some(l0) = self.lam.first() {
+            b_nu.sub_product(l0, &self.ax0);
         }
         // multiplier terms of the dual residual: A'lambda_{k+2} - lambda_{k+1}, B'lambda_{k+1}
         for k in 0..H {
             let mut r = [T::ZERO; NX];
             if let Some(next) = self.lam.get(k + 1) {
-                r = mat_vec(&self.tr.at, next);
+                r = mul_rows(&model.a, next);
             }
             for (ri, li) in r.iter_mut().zip(&self.lam[k]) {
                 *ri -= *li;
             }
             self.rdx[k] = r;
-            self.rdu[k] = mat_vec(&self.tr.bt, &self.lam[k]);
+            self.rdu[k] = mul_rows(&model.b, &self.lam[k]);
         }
-        let bound_x = self.xs.residuals(&model.x_bounds, &self.x, &mut self.rdx);
-        let bound_u = self.us.residuals(&model.u_bounds, &self.u, &mut self.rdu);
-        primal = primal.max(bound_x).max(bound_u);
+        let bound_x = self.xs.residuals(&self.x, &mut self.rdx);
+        let bound_u = self.us.residuals(&self.u, &mut self.rdu);
+        let primal = primal.finish().max(bound_x).max(bound_u);
         let multiplier_terms = norm_inf(&self.rdx).max(norm_inf(&self.rdu));
-        let mut px_norm = T::ZERO;
-        let mut objective = T::ZERO;
+        let mut px_x = Lanes::<T, NX>::new();
+        let mut px_u = Lanes::<T, NU>::new();
+        let mut obj_x = Lanes::<T, NX>::new();
+        let mut obj_u = Lanes::<T, NU>::new();
+        let half = T::ONE / (T::ONE + T::ONE);
         for k in 0..H {
-            let q = if k + 1 == H {
-                &model.q_terminal
-            } else {
-                &model.q
-            };
-            let qx = mat_vec(q, &self.x[k]);
-            px_norm = px_norm.max(norm_inf_vec(&qx));
-            objective += dot(&self.x[k], &qx) / (T::ONE + T::ONE) + dot(&self.q_lin[k], &self.x[k]);
+            let qx = self.tr.q_times(model, k + 1 == H, &self.x[k]);
+            px_x.max_abs(&qx);
             for ((r, a), b) in self.rdx[k].iter_mut().zip(&qx).zip(&self.q_lin[k]) {
                 *r += *a + *b;
             }
-            let ru = mat_vec(&model.r, &self.u[k]);
-            px_norm = px_norm.max(norm_inf_vec(&ru));
-            objective += dot(&self.u[k], &ru) / (T::ONE + T::ONE) + dot(&self.r_lin[k], &self.u[k]);
+            obj_x.add_product(&self.x[k], &qx, half);
+            obj_x.add_product(&self.x[k], &self.q_lin[k], T::ONE);
+            let ru = mul_rows(&model.r, &self.u[k]);
+            px_u.max_abs(&ru);
             for ((r, a), b) in self.rdu[k].iter_mut().zip(&ru).zip(&self.r_lin[k]) {
                 *r += *a + *b;
             }
+            obj_u.add_product(&self.u[k], &ru, half);
+            obj_u.add_product(&self.u[k], &self.r_lin[k], T::ONE);
         }
-        let q_norm = norm_inf(&self.q_lin).max(norm_inf(&self.r_lin));
-        let bounds_norm =
-            bound_values_norm(&model.x_bounds).max(bound_values_norm(&model.u_bounds));
-        let primal_scale = T::ONE
-            .max(b_norm)
-            .max(bounds_norm)
-            .max(norm_inf(&self.x))
-            .max(norm_inf(&self.u));
+        let primal_scale = data_norm.max(norm_inf(&self.x)).max(norm_inf(&self.u));
         Residuals {
             primal,
             primal_scale,
             dual: norm_inf(&self.rdx).max(norm_inf(&self.rdu)),
-            dual_scale: T::ONE.max(q_norm).max(px_norm).max(multiplier_terms),
+            dual_scale: T::ONE
+                .max(q_norm)
+                .max(px_x.finish())
+                .max(px_u.finish())
+                .max(multiplier_terms),
             multiplier_terms,
-            b_nu,
-            objective,
+            b_nu: b_nu.total(),
+            objective: obj_x.total() + obj_u.total(),
         }
     }
 
     /// One Newton direction for the complementarity target `sigma_mu`
     /// (the corrector adds the stored affine step's `ds dz`).
     fn newton_step(&mut self, sigma_mu: T, corrector: bool) {
-        let xb = self.model.x_bounds;
-        let ub = self.model.u_bounds;
         self.xs
-            .linear_term(&xb, &self.rdx, sigma_mu, corrector, &mut self.gx);
+            .linear_term(&self.rdx, sigma_mu, corrector, &mut self.gx);
         self.us
-            .linear_term(&ub, &self.rdu, sigma_mu, corrector, &mut self.gu);
+            .linear_term(&self.rdu, sigma_mu, corrector, &mut self.gu);
         self.kkt.solve(
             &self.model,
             &self.tr,
@@ -461,13 +480,13 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize> Solver<T, NX, N
             &mut self.su,
             &mut self.sl,
         );
-        self.xs.recover(&xb, &self.sx, sigma_mu, corrector);
-        self.us.recover(&ub, &self.su, sigma_mu, corrector);
+        self.xs.recover(&self.sx, sigma_mu, corrector);
+        self.us.recover(&self.su, sigma_mu, corrector);
     }
 
     fn max_step(&self, amax: T) -> T {
-        let a = self.xs.max_step(&self.model.x_bounds, amax);
-        self.us.max_step(&self.model.u_bounds, a)
+        let a = self.xs.max_step(amax);
+        self.us.max_step(a)
     }
 
     fn take_step(&mut self, alpha: T) {
@@ -482,8 +501,8 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize> Solver<T, NX, N
                 *v += alpha * *d;
             }
         }
-        self.xs.update(&self.model.x_bounds, alpha);
-        self.us.update(&self.model.u_bounds, alpha);
+        self.xs.update(alpha);
+        self.us.update(alpha);
     }
 }
 
