@@ -8,7 +8,8 @@
 //!   length and the default obstacle data are abstracted, so the compiled
 //!   code is the same loop for every count (only the data differs).
 //! * Each converges; with 1000 obstacles the final time is checked against
-//!   the peer's 9.6925 s.
+//!   the peer's 9.6925 s and the path between the nodes against the
+//!   obstacles.
 
 use std::path::{Path, PathBuf};
 
@@ -230,13 +231,15 @@ fn every_count_converges() {
     assert!(runs[0].1.keep_out < -0.1 && runs[1].1.keep_out < -0.1);
     assert!((runs[0].1.final_time - runs[1].1.final_time).abs() < 1e-9);
     // no slower than the peer's trajectory through the same 1000 obstacles
-    // (measured 4.2332 s against 9.6925 s)
+    // (measured 8.7957 s against 9.6925 s)
     let o = &runs[2].1;
     assert!(o.final_time < PEER_FINAL_TIME, "{o:?}");
 }
 
+/// Between the nodes the 1000-obstacle path enters no obstacle by more
+/// than 1e-3 m (measured 6.4e-4 m; the peer's: 4.0e-4 m), with the file's
+/// CTCS allowance of 1e-10 (with the default 1e-4 it grazed by 5.9e-2 m).
 #[test]
-#[ignore = "with 1000 obstacles the converged trajectory enters an obstacle by 5.9e-2 m between nodes (the peer: 4.0e-4); with ctcs_tolerance 1e-8 SCvx reaches its iteration limit"]
 fn the_1000_obstacle_trajectory_stays_clear_between_nodes() {
     let runs = solve_all();
     let o = &runs[2].1;

@@ -140,7 +140,8 @@ fn flight_stays_out_of_the_zones_between_nodes() {
         // the hand-written model reaches every node from the previous one
         assert!(prop.max_defect < 1e-5, "{prop:?}");
         // the integral of the squared excess stays within its allowance
-        assert!(prop.max_ctcs_increment < 2e-9 * 1.5, "{prop:?}");
+        let eps = s.settings.ctcs_tolerance;
+        assert!(prop.max_ctcs_increment < 2.0 * eps * 1.5, "{prop:?}");
         // the continuous trajectory enters no zone by more than 1e-3
         assert!(prop.max_path_violation <= 1e-3, "{prop:?}");
         assert!(boxes.max_path_violation <= 1e-3, "{boxes:?}");
@@ -156,7 +157,7 @@ fn flight_stays_out_of_the_zones_between_nodes() {
 }
 
 /// With the peer's CTCS allowance (1e-4 per interval) and 10 RK4 substeps
-/// instead of the problem file's 1e-9 and 40, a flight that touches a zone
+/// instead of the problem file's 1e-11 and 40, a flight that touches a zone
 /// grazes it by more than 1e-3 between the nodes.
 #[test]
 fn the_peer_allowance_admits_deeper_grazes() {
@@ -193,12 +194,10 @@ fn warm_start_takes_at_most_two_iterations() {
 
 /// Runtime parameters: with the middle zone moved onto the converged
 /// flight's path (no regeneration), a solve from the description's guess
-/// stays out of the moved zone.
+/// stays out of the moved zone between the nodes (measured 5.6e-4 inside
+/// with the file's CTCS allowance 1e-11; 6.5e-3 when convergence accepted
+/// nonlinear CTCS increments of 1000 allowances of 1e-9).
 #[test]
-#[ignore = "fails: reports Converged (22 iterations) with the flight 6.5e-3 inside the moved zone: \
-            the final check accepts nonlinear CTCS increments up to 1000 allowances (1e-6); with 100 \
-            it reaches 2.4e-3, with 10 (the allowance itself) los_racing and three_link_arm stop at \
-            the iteration limit"]
 fn a_moved_zone_is_avoided_without_regeneration() {
     big_stack(|| {
         let mut s = Box::new(Solver::new());

@@ -156,7 +156,7 @@ pub const SETTINGS: Settings = Settings {
     tol_trust_region: 0.0001,
     tol_virtual_control: 3e-8,
     tol_virtual_buffer: 0.0001,
-    ctcs_tolerance: 1e-9,
+    ctcs_tolerance: 1e-11,
     trust_region_factor: 2.0,
     max_weight_scaling: 100.0,
     equilibration: true,

@@ -59,6 +59,10 @@ pub struct Snapshot {
     pub iteration: usize,
     /// Trust-region weight used.
     pub weight: f64,
+    /// Objective weight used (zero in a restoration step).
+    pub cost_weight: f64,
+    /// RK4 substeps of the discretization.
+    pub substeps: usize,
     /// Reference trajectory the subproblem was built about.
     pub reference: Trajectory,
     /// Interval results `[x | Phi | Bm | Bp | S]`.
@@ -84,6 +88,8 @@ impl Observer<f64> for Capture {
         self.snapshots.push(Snapshot {
             iteration: r.iteration,
             weight: r.weight,
+            cost_weight: r.cost_weight,
+            substeps: r.substeps,
             reference: Trajectory {
                 x: r.x.to_vec(),
                 u: r.u.to_vec(),
@@ -319,7 +325,10 @@ pub fn compare_iterations_with(
             iteration: it,
             ..IterationErrors::default()
         };
-        let lin = match solver::linearize(pb, &snap.reference) {
+        let integrator = Integrator::Rk4 {
+            substeps: snap.substeps,
+        };
+        let lin = match solver::linearize_with(pb, integrator, &snap.reference) {
             Ok(l) => l,
             Err(e) => {
                 rep.note(Divergence {
@@ -365,7 +374,8 @@ pub fn compare_iterations_with(
                 }
             }
         }
-        let step = solver::subproblem(pb, &lin, &snap.reference, snap.weight);
+        let step =
+            solver::subproblem_with_cost(pb, &lin, &snap.reference, snap.weight, snap.cost_weight);
         if !solver::solved(step.status) {
             rep.note(Divergence {
                 iteration: it,

@@ -18,8 +18,11 @@
 //!   scaled nonlinear defect below `tol_defect`, every nonlinear CTCS
 //!   increment within twice its allowance plus `tol_defect` (scaled) and
 //!   within [`CTCS_SLACK`] allowances (the runtime's rule), and the
-//!   nonconvex violation below the buffer tolerance; otherwise the
-//!   best-merit iterate is returned.
+//!   nonconvex violation below the buffer tolerance; with fixed-step RK4
+//!   the same test must also hold on the integration with twice the
+//!   substeps, and when it does not, the loop goes on with the doubled
+//!   substeps (up to [`MAX_SUBSTEP_FACTOR`] times the initial ones);
+//!   otherwise the best-merit iterate is returned.
 
 use std::time::{Duration, Instant};
 
@@ -30,8 +33,8 @@ use clarabel::solver::{
 };
 
 use super::integrate::{self, Interval};
-use super::problem::{Class, Form, Problem, Time};
-use solver_core::scvx::CTCS_SLACK;
+use super::problem::{Class, Form, Integrator, Problem, Time};
+use solver_core::scvx::{CTCS_SLACK, MAX_SUBSTEP_FACTOR};
 
 /// How a reference solve ended (the meanings of `solver_core::scvx::Status`).
 #[derive(Clone, Debug, PartialEq)]
@@ -191,13 +194,25 @@ pub struct Linearization {
 /// # Errors
 /// The integration or an evaluation left the finite numbers.
 pub fn linearize(pb: &Problem, r: &Trajectory) -> Result<Linearization, integrate::IntegrateError> {
+    linearize_with(pb, pb.settings.integrator, r)
+}
+
+/// [`linearize`] with `integrator` instead of the settings' one.
+///
+/// # Errors
+/// The integration or an evaluation left the finite numbers.
+pub fn linearize_with(
+    pb: &Problem,
+    integrator: Integrator,
+    r: &Trajectory,
+) -> Result<Linearization, integrate::IntegrateError> {
     let (nx, nu) = (pb.nx, pb.nu);
     let dtau = 1.0 / pb.intervals() as f64;
     let mut intervals = Vec::with_capacity(pb.intervals());
     for k in 0..pb.intervals() {
         intervals.push(integrate::interval_with(
             pb,
-            pb.settings.integrator,
+            integrator,
             pb.settings.hold,
             dtau,
             &r.x[k * nx..(k + 1) * nx],
@@ -393,6 +408,18 @@ pub fn clarabel_fallback() -> DefaultSettings<f64> {
 /// Builds the convex subproblem about `r` with trust-region weight
 /// `weight`, solves it with Clarabel and returns the new trajectory.
 pub fn subproblem(pb: &Problem, lin: &Linearization, r: &Trajectory, weight: f64) -> Step {
+    subproblem_with_cost(pb, lin, r, weight, pb.settings.cost_weight)
+}
+
+/// [`subproblem`] with the objective weighed by `cost_weight` instead of
+/// the settings' one (zero in a restoration step).
+pub fn subproblem_with_cost(
+    pb: &Problem,
+    lin: &Linearization,
+    r: &Trajectory,
+    weight: f64,
+    cost_weight: f64,
+) -> Step {
     let (nx, nu, nn) = (pb.nx, pb.nu, pb.nodes);
     let n1 = pb.intervals();
     let st = &pb.settings;
@@ -426,14 +453,14 @@ pub fn subproblem(pb: &Problem, lin: &Linearization, r: &Trajectory, weight: f64
     for k in 0..n1 {
         pdiag[cols.s(k)] = two_w;
         q[cols.s(k)] =
-            -two_w * (r.s[k] - cs) / ss + st.cost_weight * pb.objective_time * dtau * ss / sc.time;
+            -two_w * (r.s[k] - cs) / ss + cost_weight * pb.objective_time * dtau * ss / sc.time;
         for i in 0..nx {
             q[cols.v(k, i, false)] = st.virtual_control_weight;
             q[cols.v(k, i, true)] = st.virtual_control_weight;
         }
     }
     for &(i, wgt) in &pb.objective_final {
-        q[cols.x(nn - 1, i)] += st.cost_weight * wgt;
+        q[cols.x(nn - 1, i)] += cost_weight * wgt;
     }
     for b in 0..nbuf {
         q[cols.buffers() + b] = st.virtual_buffer_weight;
@@ -929,21 +956,57 @@ pub fn solve(pb: &Problem, start: Option<Trajectory>) -> Solution {
     let mut pending = false;
     let mut status = Status::IterationLimit;
     let mut last_vc_max = 0.0;
+    // fixed-step RK4 is refined as the runtime does: at convergence the test
+    // is repeated with twice the substeps, and a failure doubles them (up to
+    // MAX_SUBSTEP_FACTOR times the setting); the adaptive integrator
+    // controls its own error
+    let mut integrator = st.integrator;
+    let max_substeps = match st.integrator {
+        Integrator::Rk4 { substeps } => substeps.saturating_mul(MAX_SUBSTEP_FACTOR),
+        Integrator::Adaptive => 0,
+    };
+    let accepted = |inf: &Infeasibility| {
+        inf.defect_max <= st.tol_defect
+            && inf.ctcs_excess <= 0.0
+            && inf.violation <= st.tol_virtual_buffer
+    };
     for it in 1..=st.max_iterations + 1 {
-        let Ok(lin) = linearize(pb, &r) else {
+        let Ok(mut lin) = linearize_with(pb, integrator, &r) else {
             status = Status::EvaluationFailure;
             break;
         };
-        let inf = infeasibility(pb, &lin, &r);
-        let (defect, viol) = (inf.defect, inf.violation);
-        if pending
-            && inf.defect_max <= st.tol_defect
-            && inf.ctcs_excess <= 0.0
-            && viol <= st.tol_virtual_buffer
-        {
-            status = Status::Converged;
-            break;
+        let mut inf = infeasibility(pb, &lin, &r);
+        if pending && accepted(&inf) {
+            let Integrator::Rk4 { substeps } = integrator else {
+                status = Status::Converged;
+                break;
+            };
+            let fine = Integrator::Rk4 {
+                substeps: substeps * 2,
+            };
+            let Ok(fine_lin) = linearize_with(pb, fine, &r) else {
+                status = Status::EvaluationFailure;
+                break;
+            };
+            let fine_inf = infeasibility(pb, &fine_lin, &r);
+            if accepted(&fine_inf) {
+                status = Status::Converged;
+                break;
+            }
+            if substeps * 2 <= max_substeps {
+                integrator = fine;
+                lin = fine_lin;
+                inf = fine_inf;
+            }
         }
+        // only the CTCS increments keep a small step from converging: the
+        // next subproblem restores feasibility without the objective (the
+        // runtime's rule)
+        let restore = pending
+            && inf.defect_max <= st.tol_defect
+            && inf.violation <= st.tol_virtual_buffer
+            && inf.ctcs_excess > 0.0;
+        let (defect, viol) = (inf.defect, inf.violation);
         if it > st.max_iterations {
             break;
         }
@@ -967,7 +1030,8 @@ pub fn solve(pb: &Problem, start: Option<Trajectory>) -> Solution {
                 }
             }
         }
-        let step = subproblem(pb, &lin, &r, weight);
+        let cost_weight = if restore { 0.0 } else { st.cost_weight };
+        let step = subproblem_with_cost(pb, &lin, &r, weight, cost_weight);
         if !solved(step.status) {
             status = Status::SubproblemFailure(step.status);
             break;
@@ -997,7 +1061,7 @@ pub fn solve(pb: &Problem, start: Option<Trajectory>) -> Solution {
         let vb: f64 = step.buffers.iter().map(|v| v.abs()).sum();
         r = step.next;
         let (obj, tf) = objective(pb, &r);
-        prev = Some((
+        prev = (!restore).then_some((
             merit,
             st.cost_weight * scaled_objective(pb, &sc, &r)
                 + st.virtual_control_weight * vc

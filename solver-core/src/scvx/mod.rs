@@ -19,8 +19,19 @@
 //! `c = (hi + lo) / 2`). The solution becomes the next reference. The loop
 //! stops when the trust-region step, the virtual control and the virtual
 //! buffers are all below their tolerances and a final discretization
-//! confirms that the solution's nonlinear defects are too, or at the
-//! iteration limit.
+//! confirms that the solution's nonlinear defects and CTCS increments are
+//! too, or at the iteration limit. Two rules guard that confirmation:
+//!
+//! * accuracy: the confirming test is repeated on the integration with
+//!   twice the RK4 substeps (step doubling); when that one fails, the loop
+//!   goes on with the doubled substeps, up to [`MAX_SUBSTEP_FACTOR`] times
+//!   the setting, so a trajectory the integrator steps over is not
+//!   reported converged;
+//! * restoration: when only the nonlinear CTCS increments fail (beyond
+//!   [`CTCS_SLACK`] allowances), the next subproblem drops the objective,
+//!   so its step removes the linearization error of the last one instead
+//!   of pulling onto the constraint again.
+//!
 //! The trust-region weight adapts to the ratio of the actual to the
 //! predicted decrease of the penalized merit function.
 
@@ -31,7 +42,7 @@ pub use layout::{
     Class, ConstraintLayout, Form, Layout, Sink, SubproblemDims, TimeLayout, Values, ZeroValues,
     assemble,
 };
-pub use solve::{Buffers, CTCS_SLACK, SubproblemPattern, Workspace, solve};
+pub use solve::{Buffers, CTCS_SLACK, MAX_SUBSTEP_FACTOR, SubproblemPattern, Workspace, solve};
 
 use crate::conic;
 pub use crate::discretize::Hold;
@@ -60,7 +71,8 @@ pub trait Model<F>: crate::discretize::Dynamics<F> {
 pub struct Settings<F> {
     /// Control hold (the subproblem pattern covers both).
     pub hold: Hold,
-    /// RK4 substeps per interval.
+    /// RK4 substeps per interval (the loop doubles them when the accuracy
+    /// check at convergence fails, up to [`MAX_SUBSTEP_FACTOR`] times).
     pub substeps: usize,
     /// Iteration limit.
     pub max_iterations: usize,
@@ -103,8 +115,9 @@ pub struct Settings<F> {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Status {
     /// Step, virtual control and buffers below their tolerances, and the
-    /// nonlinear defects and constraint violations of the last subproblem
-    /// solution (the returned trajectory) below theirs.
+    /// nonlinear defects, CTCS increments and constraint violations of the
+    /// last subproblem solution (the returned trajectory) below theirs,
+    /// under the integration with the current substeps and with twice them.
     Converged,
     /// The iteration limit was reached; the trajectory is the best iterate
     /// (lowest penalized merit) seen.
@@ -197,6 +210,12 @@ pub struct SubproblemRecord<'a, F> {
     pub iteration: usize,
     /// Trust-region weight used.
     pub weight: F,
+    /// Objective weight used: the settings' one, zero in a restoration
+    /// step (see [`solve`]).
+    pub cost_weight: F,
+    /// RK4 substeps of the discretization (the setting, or a multiple of
+    /// it after the accuracy check refined it).
+    pub substeps: usize,
     /// Reference states, node-major.
     pub x: &'a [F],
     /// Reference controls, node-major.

@@ -417,6 +417,7 @@ fn linearize<F: Float, M: Model<F>>(
     lay: &Layout<'_, F>,
     model: &M,
     settings: &Settings<F>,
+    substeps: usize,
     st: &Structure<'_>,
     x: &[F],
     u: &[F],
@@ -439,7 +440,7 @@ fn linearize<F: Float, M: Model<F>>(
             st,
             model,
             settings.hold,
-            settings.substeps,
+            substeps,
             dtau,
             x0,
             u0,
@@ -480,10 +481,22 @@ fn linearize<F: Float, M: Model<F>>(
     true
 }
 
+/// How many times the `substeps` setting the loop may refine its RK4
+/// integration when the accuracy check at convergence fails: before it
+/// reports [`Status::Converged`], the loop repeats the convergence test on
+/// the integration with twice the substeps; when that one fails, it goes on
+/// with the doubled substeps (up to this factor; beyond, it goes on without
+/// refining and can only end at the iteration limit).
+pub const MAX_SUBSTEP_FACTOR: usize = 16;
+
 /// How many times its allowance a nonlinear CTCS increment may reach at
 /// convergence: the subproblem holds the linearized increment to the
-/// allowance, the linearization error of the last step adds to it.
-pub const CTCS_SLACK: f64 = 1000.0;
+/// allowance, the linearization error of the last step adds to it. Beyond
+/// it, the loop takes restoration steps (the subproblem without the
+/// objective) until the increments fall within it. The integral of the
+/// squared excess grows with a graze's depth `d` about as `d^2.5`, so the
+/// factor admits grazes about 6 times as deep as the allowance itself.
+pub const CTCS_SLACK: f64 = 100.0;
 
 /// Scaled 1-norm of the nonlinear defects, the buffer-type violation of
 /// the nonconvex constraints, the largest scaled defect and the largest
@@ -755,32 +768,61 @@ pub fn solve<F: Float, M: Model<F>, O: Observer<F>>(
     let mut iterations = 0;
     let conic_settings = settings.conic;
 
+    // the RK4 substeps of the linearization: the setting, doubled each time
+    // the accuracy check at convergence finds it too coarse
+    let mut substeps = settings.substeps;
+    let max_substeps = settings.substeps.saturating_mul(MAX_SUBSTEP_FACTOR);
+    let accepted = |inf: &(F, F, F, F)| {
+        inf.2 <= settings.tol_defect && !(inf.3 > F::ZERO) && inf.1 <= settings.tol_virtual_buffer
+    };
     // a subproblem met the step, virtual-control and buffer tolerances; the
     // next linearization confirms the nonlinear defects of its solution
     let mut pending = false;
     for it in 1..=settings.max_iterations.saturating_add(1) {
         observer.on_phase(Phase::Discretize);
-        if !linearize(lay, model, settings, &st, x, u, s, &mut p) {
+        if !linearize(lay, model, settings, substeps, &st, x, u, s, &mut p) {
             status = Status::EvaluationFailure;
             break;
         }
-        let (defect, viol, defect_max, ctcs_excess) = infeasibility(
-            lay,
-            &st,
-            x,
-            &p,
-            settings.ctcs_tolerance,
-            settings.tol_defect,
-        );
-        if pending
-            && defect_max <= settings.tol_defect
-            && !(ctcs_excess > F::ZERO)
-            && viol <= settings.tol_virtual_buffer
-        {
-            observer.on_phase(Phase::Done);
-            status = Status::Converged;
-            break;
+        let eps = settings.ctcs_tolerance;
+        let mut inf = infeasibility(lay, &st, x, &p, eps, settings.tol_defect);
+        if pending && accepted(&inf) {
+            // step doubling: the same test on the integration with twice the
+            // substeps, whose difference estimates the RK4 error
+            let fine = substeps.saturating_mul(2);
+            if !linearize(lay, model, settings, fine, &st, x, u, s, &mut p) {
+                status = Status::EvaluationFailure;
+                break;
+            }
+            let fine_inf = infeasibility(lay, &st, x, &p, eps, settings.tol_defect);
+            if accepted(&fine_inf) {
+                observer.on_phase(Phase::Done);
+                status = Status::Converged;
+                break;
+            }
+            if fine <= max_substeps {
+                // too coarse: go on with the finer linearization
+                substeps = fine;
+                inf = fine_inf;
+            } else if !linearize(lay, model, settings, substeps, &st, x, u, s, &mut p) {
+                status = Status::EvaluationFailure;
+                break;
+            }
         }
+        // only the CTCS increments keep a small step from converging: what
+        // is left of them is the linearization error of the last step, with
+        // the objective pulling the next one onto the constraint again; the
+        // next subproblem restores feasibility without the objective
+        let restore = pending
+            && inf.2 <= settings.tol_defect
+            && inf.1 <= settings.tol_virtual_buffer
+            && inf.3 > F::ZERO;
+        let cost_weight = if restore {
+            F::ZERO
+        } else {
+            settings.cost_weight
+        };
+        let (defect, viol, _, _) = inf;
         if it > settings.max_iterations {
             observer.on_phase(Phase::Done);
             break;
@@ -836,14 +878,14 @@ pub fn solve<F: Float, M: Model<F>, O: Observer<F>>(
             set(
                 p.q,
                 lay.scol(k),
-                -two_w * zh + settings.cost_weight * lay.objective_time * dtau * sc.0 / tscale,
+                -two_w * zh + cost_weight * lay.objective_time * dtau * sc.0 / tscale,
             );
         }
         for &(i, wgt) in lay.objective_final {
             if i < nx
                 && let Some(e) = p.q.get_mut(lay.xcol(nn - 1, i))
             {
-                *e += settings.cost_weight * wgt;
+                *e += cost_weight * wgt;
             }
         }
         for k in 0..n1 {
@@ -946,6 +988,8 @@ pub fn solve<F: Float, M: Model<F>, O: Observer<F>>(
         observer.on_subproblem(&super::SubproblemRecord {
             iteration: it,
             weight,
+            cost_weight,
+            substeps,
             x,
             u,
             s,
@@ -1002,7 +1046,9 @@ pub fn solve<F: Float, M: Model<F>, O: Observer<F>>(
         }
         let (obj, tf) = objective(lay, x, s);
         let obj_scaled = scaled_objective(lay, x, s, tscale, p.sx);
-        prev = Some((
+        // a restoration step predicts no decrease of the full merit: the
+        // weight is not adapted on it
+        prev = (!restore).then_some((
             merit,
             settings.cost_weight * obj_scaled
                 + settings.virtual_control_weight * vc
