@@ -8,7 +8,8 @@
 //! fails, see `solver_core::scvx::MAX_SUBSTEP_FACTOR`) is what these tests
 //! exercise: the race from the flatness guess ends at a trajectory that the
 //! problem file's 10 substeps integrate to within 1e-5 of its nodes while
-//! the exact flow misses them by metres.
+//! the exact flow misses them by metres, and every other cold start passes
+//! the check with its own substeps.
 
 use host_tests::scvx_check::{Trajectory, big_stack, propagate};
 use solver_core::scvx::{Hold, NoObserver, Status};
@@ -109,4 +110,81 @@ fn the_race_from_the_flatness_guess_reaches_its_nodes_under_fine_integration() {
             "{sum:?}"
         );
     });
+}
+
+/// The largest RK4 substeps any subproblem of a solve was built with.
+#[derive(Default)]
+struct Substeps(usize);
+
+impl solver_core::scvx::Observer<f64> for Substeps {
+    fn on_iteration(&mut self, _: &solver_core::scvx::IterationRecord<f64>) {}
+    fn on_subproblem(&mut self, r: &solver_core::scvx::SubproblemRecord<'_, f64>) {
+        self.0 = self.0.max(r.substeps);
+    }
+}
+
+/// Cold start of `$krate`: (status, largest substeps used, the setting).
+macro_rules! substeps_of {
+    ($krate:ident) => {
+        big_stack(|| {
+            let mut s = Box::new($krate::solver::Solver::new());
+            let mut seen = Substeps::default();
+            let sum = s.solve(&mut seen);
+            (sum.status, seen.0, s.settings.substeps)
+        })
+    };
+}
+
+/// Every problem's cold start but the 1000-obstacle field passes the
+/// accuracy check with its file's substeps: the check changes no result
+/// there (it refines only where the integration is too coarse, as for the
+/// race from the flatness guess).
+#[test]
+fn every_cold_start_passes_the_accuracy_check_with_its_own_substeps() {
+    let runs = [
+        ("quadrotor_racing", substeps_of!(quadrotor_racing)),
+        ("los_racing", substeps_of!(los_racing)),
+        ("target_tracking", substeps_of!(target_tracking)),
+        ("obstacle_avoidance", substeps_of!(obstacle_avoidance)),
+        ("brachistochrone", substeps_of!(brachistochrone)),
+        ("brachistochrone_n10", substeps_of!(brachistochrone_n10)),
+        ("brachistochrone_n40", substeps_of!(brachistochrone_n40)),
+        ("dubins_car", substeps_of!(dubins_car)),
+        ("parking", substeps_of!(parking)),
+        ("three_link_arm", substeps_of!(three_link_arm)),
+        ("powered_descent", substeps_of!(powered_descent)),
+        ("obstacle_field_10", substeps_of!(obstacle_field_10)),
+        ("obstacle_field_100", substeps_of!(obstacle_field_100)),
+    ];
+    for (name, (status, used, setting)) in runs {
+        eprintln!("{name}: {status:?}, substeps used {used}, setting {setting}");
+        assert_eq!(status, Status::Converged, "{name}");
+        assert_eq!(used, setting, "{name}");
+    }
+}
+
+/// The 1000-obstacle field's brief grazes of the allowance (1e-10) need
+/// finer steps than its file's 10 (measured: 80).
+#[test]
+fn the_obstacle_field_is_refined() {
+    let (status, used, setting) = substeps_of!(obstacle_field);
+    eprintln!("{status:?}, substeps used {used}, setting {setting}");
+    assert_eq!(status, Status::Converged);
+    assert!(used > setting && used <= setting * solver_core::scvx::MAX_SUBSTEP_FACTOR);
+}
+
+/// The race from the flatness guess does need the refinement (measured:
+/// up to the limit, 160).
+#[test]
+fn the_race_from_the_flatness_guess_is_refined() {
+    let (status, used, setting) = big_stack(|| {
+        let mut s = Box::new(quadrotor_racing::solver::Solver::new());
+        host_tests::flat_guess::apply(&mut s).expect("flatness guess");
+        let mut seen = Substeps::default();
+        let sum = s.solve(&mut seen);
+        (sum.status, seen.0, s.settings.substeps)
+    });
+    eprintln!("{status:?}, substeps used {used}, setting {setting}");
+    assert_eq!(status, Status::Converged);
+    assert!(used > setting && used <= setting * solver_core::scvx::MAX_SUBSTEP_FACTOR);
 }
