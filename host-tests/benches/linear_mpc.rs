@@ -27,7 +27,7 @@
 
 use host_tests::mpc::generated::{GENERATED_HORIZON, GeneratedStep};
 use host_tests::mpc::report::{TimedLoop, timed};
-use host_tests::mpc::riccati::{self, RiccatiStep};
+use host_tests::mpc::riccati::{self, GeneratedRiccatiStep, RiccatiStep};
 use host_tests::mpc::scenario::{STEPS, Scenario, simulate, window};
 use host_tests::mpc::step::{ClarabelStep, HostStep, StepSolver};
 use host_tests::mpc::step_settings;
@@ -56,7 +56,7 @@ fn riccati(horizon: usize, settings: &Settings<f64>) -> Box<dyn StepSolver> {
     lq.tol_gap_rel = settings.tol_gap_rel;
     match horizon {
         10 => Box::new(RiccatiStep::<9>::with_settings(lq)),
-        20 => Box::new(RiccatiStep::<19>::with_settings(lq)),
+        20 => Box::new(GeneratedRiccatiStep::with_settings(lq)),
         _ => Box::new(RiccatiStep::<29>::with_settings(lq)),
     }
 }
@@ -133,7 +133,23 @@ fn main() {
             for (tol, settings) in &tolerances {
                 let mut r = riccati(horizon, settings);
                 let l = timed(r.as_mut(), scenario, RUNS);
-                row("Riccati (lqip runtime)", horizon, tol, &l);
+                let name = if horizon == 20 {
+                    "Riccati (generated crate)"
+                } else {
+                    "Riccati (lqip runtime)"
+                };
+                row(name, horizon, tol, &l);
+                if *tol == "1e-10" {
+                    // the per-step settings of the tests: gap 1e-11, residuals 1e-10
+                    let per_step = riccati::step_settings();
+                    let mut r: Box<dyn StepSolver> = match horizon {
+                        10 => Box::new(RiccatiStep::<9>::with_settings(per_step)),
+                        20 => Box::new(GeneratedRiccatiStep::with_settings(per_step)),
+                        _ => Box::new(RiccatiStep::<29>::with_settings(per_step)),
+                    };
+                    let l = timed(r.as_mut(), scenario, RUNS);
+                    row(name, horizon, "gap 1e-11", &l);
+                }
                 if only_riccati {
                     continue;
                 }

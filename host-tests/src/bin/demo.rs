@@ -11,7 +11,8 @@
 //! Problems: every registered SCvx crate (`host_tests::registry`; the
 //! quadrotor race is the default), `powered_descent_socp` (a conic program
 //! solved by the generated fixed-pattern interior-point crate) and
-//! `linear_mpc` (closed-loop MPC on the generated conic crate).
+//! `linear_mpc` (closed-loop MPC on the generated stage-wise Riccati crate,
+//! with the generated conic crate and Clarabel timed in the same run).
 //!
 //! The pictures (`path.svg`, `timeseries.svg`, `violation.svg`,
 //! `convergence.svg`, see [`host_tests::plots`]) go to `--out`, by default

@@ -7,9 +7,10 @@ use std::time::Duration;
 use serde_json::{Value, json};
 
 use super::generated::{GENERATED_HORIZON, GeneratedStep};
+use super::riccati::{GENERATED_RICCATI_HORIZON, GeneratedRiccatiStep};
 use super::scenario::{ClosedLoop, STEPS, Scenario, percentiles, simulate};
-use super::step::StepSolver;
-use super::{HOVER_REFERENCE, HOVER_X0, reference_constant};
+use super::step::{ClarabelStep, StepSolver};
+use super::{HOVER_REFERENCE, HOVER_X0, reference_constant, step_settings};
 
 /// Per-step timing and outcome of one scenario.
 #[derive(Clone, Debug)]
@@ -75,28 +76,60 @@ pub fn timed<S: StepSolver + ?Sized>(solver: &mut S, scenario: Scenario, runs: u
     }
 }
 
-/// The demo's report of `linear_mpc` (the generated N = 20 crate): the cold
-/// hover solve, then the figure-eight and hover-recovery closed loops
-/// timed over `runs` runs. Returns the JSON object and whether every solve
-/// ended `Solved`.
+/// Target of the issue on the per-step median at N = 20 (s).
+pub const TARGET_STEP_MEDIAN_S: f64 = 70e-6;
+
+fn loop_json(l: &TimedLoop) -> Value {
+    json!({
+        "step_time_median_s": l.median_s,
+        "step_time_p99_s": l.p99_s,
+        "step_time_max_s": l.max_s,
+        "tracking_rms_m": l.run.tracking_rms,
+        "median_step_iterations": l.median_iterations(),
+        "max_step_iterations": l.run.max_iterations(),
+        "unsolved_steps": l.unsolved(),
+    })
+}
+
+fn print_row(solver: &str, l: &TimedLoop) {
+    println!(
+        "{:>30} {:>7} {:>10.1} {:>9.1} {:>9.1} {:>9} {:>9} {:>10.4}",
+        solver,
+        l.scenario.name(),
+        l.median_s * 1e6,
+        l.p99_s * 1e6,
+        l.max_s * 1e6,
+        l.median_iterations(),
+        l.run.max_iterations(),
+        l.run.tracking_rms
+    );
+}
+
+/// The demo's report of `linear_mpc` at N = 20: the generated Riccati
+/// crate `linear_mpc_riccati` (the main solver) on the cold hover solve and
+/// the figure-eight and hover-recovery closed loops, then, in the same run,
+/// the generated conic crate `linear_mpc` and Clarabel on `fig8v` and the
+/// hover recovery. Every loop is timed over `runs` runs. Returns the JSON
+/// object and whether every solve of the main solver ended `Solved`.
 pub fn demo(runs: usize, quiet: bool) -> (Value, bool) {
-    let mut step = GeneratedStep::new();
-    let cold = step.solver_mut().solve();
+    let mut step = GeneratedRiccatiStep::new();
+    let refs = vec![HOVER_REFERENCE; GENERATED_RICCATI_HORIZON - 1];
+    let cold = step.step(&HOVER_X0, &refs);
     let mut cold_times = Vec::with_capacity(runs.max(1));
     for _ in 0..runs.max(1) {
         let t = std::time::Instant::now();
-        let _ = step.solver_mut().solve();
+        let _ = step.step(&HOVER_X0, &refs);
         cold_times.push(t.elapsed());
     }
     let (cold_median, _, _) = percentiles(&cold_times);
-    let constant = reference_constant(GENERATED_HORIZON, &HOVER_REFERENCE);
+    let constant = reference_constant(GENERATED_RICCATI_HORIZON, &HOVER_REFERENCE);
     if !quiet {
         println!(
-            "linear_mpc: N = {GENERATED_HORIZON}, {} variables, {} equalities, {} box rows; solver storage {} bytes (no heap)",
-            linear_mpc::N,
-            linear_mpc::P,
-            linear_mpc::M,
-            linear_mpc::STORAGE_BYTES
+            "linear_mpc: N = {GENERATED_RICCATI_HORIZON}, {} states, {} inputs, {} stages; stage-wise Riccati interior point (crate linear_mpc_riccati), solver storage {} bytes (no heap)",
+            linear_mpc_riccati::NX,
+            linear_mpc_riccati::NU,
+            linear_mpc_riccati::STAGES,
+            linear_mpc_riccati::STORAGE_BYTES
         );
         println!(
             "cold hover solve from x0 = {HOVER_X0:?}: {} in {} iterations, J = {:.6}, {:.1} us (median of {})",
@@ -107,8 +140,8 @@ pub fn demo(runs: usize, quiet: bool) -> (Value, bool) {
             cold_times.len()
         );
         println!(
-            "{:>7} {:>12} {:>10} {:>10} {:>10} {:>11} {:>12}",
-            "loop", "median us", "p99 us", "max us", "iter med", "iter max", "pos RMS m"
+            "{:>30} {:>7} {:>10} {:>9} {:>9} {:>9} {:>9} {:>10}",
+            "solver", "loop", "median us", "p99 us", "max us", "iter med", "iter max", "pos RMS m"
         );
     }
     let loops: Vec<TimedLoop> = Scenario::ALL
@@ -120,36 +153,42 @@ pub fn demo(runs: usize, quiet: bool) -> (Value, bool) {
     for l in &loops {
         ok &= l.unsolved() == 0;
         if !quiet {
-            println!(
-                "{:>7} {:>12.1} {:>10.1} {:>10.1} {:>10} {:>11} {:>12.4}",
-                l.scenario.name(),
-                l.median_s * 1e6,
-                l.p99_s * 1e6,
-                l.max_s * 1e6,
-                l.median_iterations(),
-                l.run.max_iterations(),
-                l.run.tracking_rms
-            );
+            print_row("linear_mpc_riccati", l);
         }
-        per_loop.insert(
-            l.scenario.name().to_string(),
-            json!({
-                "step_time_median_s": l.median_s,
-                "step_time_p99_s": l.p99_s,
-                "step_time_max_s": l.max_s,
-                "tracking_rms_m": l.run.tracking_rms,
-                "median_step_iterations": l.median_iterations(),
-                "max_step_iterations": l.run.max_iterations(),
-                "unsolved_steps": l.unsolved(),
-            }),
-        );
+        per_loop.insert(l.scenario.name().to_string(), loop_json(l));
+    }
+    // the same run: the generic conic crate and Clarabel, both at 1e-10
+    let mut conic = GeneratedStep::new();
+    let mut clarabel =
+        ClarabelStep::new(GENERATED_HORIZON, &step_settings()).expect("Clarabel accepts the QP");
+    let mut comparison = serde_json::Map::new();
+    for (name, solver) in [
+        (
+            "linear_mpc (conic crate)",
+            &mut conic as &mut dyn StepSolver,
+        ),
+        (
+            "Clarabel (Rust crate)",
+            &mut clarabel as &mut dyn StepSolver,
+        ),
+    ] {
+        let mut rows = serde_json::Map::new();
+        for scenario in [Scenario::Fig8v, Scenario::Hover] {
+            let l = timed(solver, scenario, runs);
+            if !quiet {
+                print_row(name, &l);
+            }
+            rows.insert(scenario.name().to_string(), loop_json(&l));
+        }
+        comparison.insert(name.to_string(), Value::Object(rows));
     }
     let fig8v = &loops[0];
     let value = json!({
         "problem": "linear_mpc",
+        "solver": "linear_mpc_riccati (stage-wise Riccati interior point)",
         "status": cold.status.as_str(),
         "converged": ok,
-        "horizon": GENERATED_HORIZON,
+        "horizon": GENERATED_RICCATI_HORIZON,
         "iterations": cold.iterations,
         "objective": cold.objective + constant,
         "solve_time_s": cold_median,
@@ -157,10 +196,12 @@ pub fn demo(runs: usize, quiet: bool) -> (Value, bool) {
         "step_time_p99_s": fig8v.p99_s,
         "tracking_rms_m": fig8v.run.tracking_rms,
         "max_step_iterations": loops.iter().map(|l| l.run.max_iterations()).max().unwrap_or(0),
+        "target_step_time_median_s": TARGET_STEP_MEDIAN_S,
         "warm_start": false,
         "runs": runs.max(1),
         "steps": STEPS,
         "loops": Value::Object(per_loop),
+        "comparison": Value::Object(comparison),
     });
     (value, ok)
 }

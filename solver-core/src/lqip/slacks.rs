@@ -24,6 +24,10 @@ pub(crate) struct Slacks<T, const N: usize, const H: usize> {
     ru: [[T; N]; H],
     /// `lb - v + s_l`.
     rl: [[T; N]; H],
+    /// `1 / s_u`, `1 / s_l` of the current iterate (set by
+    /// [`Slacks::diagonal`]).
+    isu: [[T; N]; H],
+    isl: [[T; N]; H],
     /// 1 where the upper (lower) bound is present, else 0.
     mu: [T; N],
     ml: [T; N],
@@ -35,13 +39,8 @@ pub(crate) struct Slacks<T, const N: usize, const H: usize> {
 /// Largest `a' <= a` with `v + a' dv >= 0`.
 #[inline(always)]
 fn ratio<T: Float>(v: T, dv: T, a: T) -> T {
-    if dv < T::ZERO {
-        let t = -v / dv;
-        if t < a {
-            return t;
-        }
-    }
-    a
+    // `v + a dv >= 0` already holds for most entries: no division then
+    if v + a * dv >= T::ZERO { a } else { -v / dv }
 }
 
 impl<T: Float, const N: usize, const H: usize> Slacks<T, N, H> {
@@ -56,6 +55,8 @@ impl<T: Float, const N: usize, const H: usize> Slacks<T, N, H> {
         dzl: [[T::ZERO; N]; H],
         ru: [[T::ZERO; N]; H],
         rl: [[T::ZERO; N]; H],
+        isu: [[T::ZERO; N]; H],
+        isl: [[T::ZERO; N]; H],
         mu: [T::ZERO; N],
         ml: [T::ZERO; N],
         ub: [T::ZERO; N],
@@ -153,11 +154,16 @@ impl<T: Float, const N: usize, const H: usize> Slacks<T, N, H> {
         (lane_sum(&gap), lane_sum(&hz), lane_max(&s_norm))
     }
 
-    /// Barrier diagonal `z_u / s_u + z_l / s_l`.
-    pub fn diagonal(&self, d: &mut [[T; N]; H]) {
+    /// Barrier diagonal `z_u / s_u + z_l / s_l`; keeps the inverse slacks
+    /// for [`Slacks::linear_term`] and [`Slacks::recover`].
+    pub fn diagonal(&mut self, d: &mut [[T; N]; H]) {
         for k in 0..H {
             for i in 0..N {
-                d[k][i] = self.zu[k][i] / self.su[k][i] + self.zl[k][i] / self.sl[k][i];
+                let iu = T::ONE / self.su[k][i];
+                let il = T::ONE / self.sl[k][i];
+                self.isu[k][i] = iu;
+                self.isl[k][i] = il;
+                d[k][i] = self.zu[k][i] * iu + self.zl[k][i] * il;
             }
         }
     }
@@ -173,8 +179,8 @@ impl<T: Float, const N: usize, const H: usize> Slacks<T, N, H> {
                     - self.mu[i] * sigma_mu;
                 let cl = self.sl[k][i] * self.zl[k][i] + c * self.dsl[k][i] * self.dzl[k][i]
                     - self.ml[i] * sigma_mu;
-                g[k][i] = rd[k][i] + (self.zu[k][i] * self.ru[k][i] - cu) / self.su[k][i]
-                    - (self.zl[k][i] * self.rl[k][i] - cl) / self.sl[k][i];
+                g[k][i] = rd[k][i] + (self.zu[k][i] * self.ru[k][i] - cu) * self.isu[k][i]
+                    - (self.zl[k][i] * self.rl[k][i] - cl) * self.isl[k][i];
             }
         }
     }
@@ -191,8 +197,8 @@ impl<T: Float, const N: usize, const H: usize> Slacks<T, N, H> {
                     - self.ml[i] * sigma_mu;
                 let dsu = self.mu[i] * (-self.ru[k][i] - dv[k][i]);
                 let dsl = self.ml[i] * (-self.rl[k][i] + dv[k][i]);
-                self.dzu[k][i] = (-cu - self.zu[k][i] * dsu) / self.su[k][i];
-                self.dzl[k][i] = (-cl - self.zl[k][i] * dsl) / self.sl[k][i];
+                self.dzu[k][i] = (-cu - self.zu[k][i] * dsu) * self.isu[k][i];
+                self.dzl[k][i] = (-cl - self.zl[k][i] * dsl) * self.isl[k][i];
                 self.dsu[k][i] = dsu;
                 self.dsl[k][i] = dsl;
             }
