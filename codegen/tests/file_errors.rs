@@ -166,7 +166,10 @@ fn refinement_tolerance_is_a_positive_number() {
     let spec = parse_str(&format!("{ok}{dynamics}"), "demo.traj").expect("valid file");
     assert_eq!(spec.settings.refinement_tolerance, Some(1e-9));
     let spec = parse_str(&format!("{BASE}{dynamics}"), "demo.traj").expect("valid file");
-    assert_eq!(spec.settings.refinement_tolerance, None, "the conic default");
+    assert_eq!(
+        spec.settings.refinement_tolerance, None,
+        "the conic default"
+    );
     let bad = BASE.replace(
         "settings { nodes: 5 }",
         "settings { nodes: 5, refinement_tolerance: -1e-9 }",
@@ -174,5 +177,35 @@ fn refinement_tolerance_is_a_positive_number() {
     let err = parse_str(&format!("{bad}{dynamics}"), "demo.traj").expect_err("negative");
     let d = &err.diagnostics.0[0];
     assert_eq!(d.line_col().0, 2);
-    assert_eq!(d.message, "`refinement_tolerance` must be a positive number");
+    assert_eq!(
+        d.message,
+        "`refinement_tolerance` must be a positive number"
+    );
+}
+
+#[test]
+fn subproblem_tolerance_is_a_positive_number() {
+    let dynamics = "dynamics { d/dt p = v; d/dt v = a; }\n";
+    let ok = BASE.replace(
+        "settings { nodes: 5 }",
+        "settings { nodes: 5, subproblem_tolerance: 1e-10 }",
+    );
+    let spec = parse_str(&format!("{ok}{dynamics}"), "demo.traj").expect("valid file");
+    assert_eq!(spec.settings.subproblem_tolerance, Some(1e-10));
+    let spec = parse_str(&format!("{BASE}{dynamics}"), "demo.traj").expect("valid file");
+    assert_eq!(
+        spec.settings.subproblem_tolerance, None,
+        "the conic default"
+    );
+    let bad = BASE.replace(
+        "settings { nodes: 5 }",
+        "settings { nodes: 5, subproblem_tolerance: 0 }",
+    );
+    let err = parse_str(&format!("{bad}{dynamics}"), "demo.traj").expect_err("zero");
+    let d = &err.diagnostics.0[0];
+    assert_eq!(d.line_col().0, 2);
+    assert_eq!(
+        d.message,
+        "`subproblem_tolerance` must be a positive number"
+    );
 }

@@ -17,6 +17,9 @@ use solver_core::scvx::{Hold, NoObserver, Status};
 /// Steps per interval of the independent propagation.
 const FINE: usize = 2000;
 
+/// The dilated dynamics `f(x, u, s)` written into the last argument.
+type DynamicsFn<'a> = &'a dyn Fn(&[f64], &[f64], f64, &mut [f64]);
+
 /// Largest nodal defect over all intervals and states, each state over its
 /// scale `max(1, (hi - lo) / 2)`, of the node controls propagated with
 /// `steps` RK4 steps per interval.
@@ -25,7 +28,7 @@ fn scaled_defect(
     steps: usize,
     lower: &[Option<f64>],
     upper: &[Option<f64>],
-    dynamics: &dyn Fn(&[f64], &[f64], f64, &mut [f64]),
+    dynamics: DynamicsFn<'_>,
 ) -> f64 {
     let (nx, nu) = (traj.nx, traj.nu);
     let n1 = traj.s.len();

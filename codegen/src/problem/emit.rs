@@ -1013,13 +1013,15 @@ pub fn model_tokens_with(model: &Model, real: Real) -> TokenStream {
     .map(lit);
     let [w0, w1, w2, w3, w4, w5, w6, w7, w8, w9] = w;
     let equilibration = st.equilibration;
-    let refinement = match st.refinement_tolerance {
+    let optional = |v: Option<f64>| match v {
         Some(t) => {
             let t = lit(t);
             quote!(Some(#t))
         }
         None => quote!(None),
     };
+    let refinement = optional(st.refinement_tolerance);
+    let subproblem = optional(st.subproblem_tolerance);
     let name_doc = format!(
         " Model of `{}`: {} states, {} controls, {} nodes.",
         model.name, model.nx, model.nu, model.settings.nodes
@@ -1102,6 +1104,9 @@ pub fn model_tokens_with(model: &Model, real: Real) -> TokenStream {
             /// of each Newton solve in the conic subproblems (`None`: the
             /// conic solver's default).
             pub refinement_tolerance: Option<Real>,
+            /// Gap and feasibility tolerance of the conic subproblems
+            /// (`None`: the conic solver's default).
+            pub subproblem_tolerance: Option<Real>,
         }
 
         /// Settings of this model.
@@ -1111,6 +1116,7 @@ pub fn model_tokens_with(model: &Model, real: Real) -> TokenStream {
             cost_weight: #w3, tol_trust_region: #w4, tol_virtual_control: #w5, tol_virtual_buffer: #w6,
             ctcs_tolerance: #w7, trust_region_factor: #w8, max_weight_scaling: #w9,
             equilibration: #equilibration, refinement_tolerance: #refinement,
+            subproblem_tolerance: #subproblem,
         };
 
         /// Final time.

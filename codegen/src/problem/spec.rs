@@ -124,6 +124,9 @@ pub struct Settings {
     /// Newton solve of the conic subproblems (setting
     /// `refinement_tolerance`; `None`: the conic solver's default).
     pub refinement_tolerance: Option<f64>,
+    /// Gap and feasibility tolerance of the conic subproblems (setting
+    /// `subproblem_tolerance`; `None`: the conic solver's default, 1e-8).
+    pub subproblem_tolerance: Option<f64>,
 }
 
 impl Default for Settings {
@@ -147,6 +150,7 @@ impl Default for Settings {
             max_weight_scaling: 100.0,
             equilibration: true,
             refinement_tolerance: None,
+            subproblem_tolerance: None,
         }
     }
 }
@@ -1659,6 +1663,7 @@ fn settings(c: &mut Checker, fields: &[Field]) {
             "tol_virtual_buffer" => positive.then(|| s.tol_virtual_buffer = v).is_some(),
             "ctcs_tolerance" => positive.then(|| s.ctcs_tolerance = v).is_some(),
             "refinement_tolerance" => positive.then(|| s.refinement_tolerance = Some(v)).is_some(),
+            "subproblem_tolerance" => positive.then(|| s.subproblem_tolerance = Some(v)).is_some(),
             "trust_region_factor" => (v > 1.0 && v.is_finite())
                 .then(|| s.trust_region_factor = v)
                 .is_some(),

@@ -730,9 +730,18 @@ fn solver_tokens(model: &Model, st: &ScvxStructure) -> TokenStream {
                         equilibrate_enable: s.equilibration,
                         ..::solver_core::conic::Settings::single_precision()
                     };
-                    // never below the single-precision refinement tolerance
-                    match s.refinement_tolerance {
+                    // never below the single-precision tolerances
+                    let c = match s.refinement_tolerance {
                         Some(t) => c.with_refinement_tolerance(t.max(c.iterative_refinement_reltol)),
+                        None => c,
+                    };
+                    match s.subproblem_tolerance {
+                        Some(t) => ::solver_core::conic::Settings {
+                            tol_gap_abs: t.max(c.tol_gap_abs),
+                            tol_gap_rel: t.max(c.tol_gap_rel),
+                            tol_feas: t.max(c.tol_feas),
+                            ..c
+                        },
                         None => c,
                     }
                 } else {
@@ -740,8 +749,17 @@ fn solver_tokens(model: &Model, st: &ScvxStructure) -> TokenStream {
                         equilibrate_enable: s.equilibration,
                         ..::solver_core::conic::Settings::default()
                     };
-                    match s.refinement_tolerance {
+                    let c = match s.refinement_tolerance {
                         Some(t) => c.with_refinement_tolerance(t),
+                        None => c,
+                    };
+                    match s.subproblem_tolerance {
+                        Some(t) => ::solver_core::conic::Settings {
+                            tol_gap_abs: t,
+                            tol_gap_rel: t,
+                            tol_feas: t,
+                            ..c
+                        },
                         None => c,
                     }
                 },

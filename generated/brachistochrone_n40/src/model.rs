@@ -75,6 +75,9 @@ pub struct Settings {
     /// of each Newton solve in the conic subproblems (`None`: the
     /// conic solver's default).
     pub refinement_tolerance: Option<Real>,
+    /// Gap and feasibility tolerance of the conic subproblems
+    /// (`None`: the conic solver's default).
+    pub subproblem_tolerance: Option<Real>,
 }
 /// Settings of this model.
 pub const SETTINGS: Settings = Settings {
@@ -93,6 +96,7 @@ pub const SETTINGS: Settings = Settings {
     max_weight_scaling: 100.0,
     equilibration: true,
     refinement_tolerance: None,
+    subproblem_tolerance: None,
 };
 /// Final time.
 #[derive(Clone, Copy, Debug, PartialEq)]

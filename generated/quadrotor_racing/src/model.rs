@@ -99,6 +99,9 @@ pub struct Settings {
     /// of each Newton solve in the conic subproblems (`None`: the
     /// conic solver's default).
     pub refinement_tolerance: Option<Real>,
+    /// Gap and feasibility tolerance of the conic subproblems
+    /// (`None`: the conic solver's default).
+    pub subproblem_tolerance: Option<Real>,
 }
 /// Settings of this model.
 pub const SETTINGS: Settings = Settings {
@@ -117,6 +120,7 @@ pub const SETTINGS: Settings = Settings {
     max_weight_scaling: 100.0,
     equilibration: false,
     refinement_tolerance: Some(1e-9),
+    subproblem_tolerance: None,
 };
 /// Final time.
 #[derive(Clone, Copy, Debug, PartialEq)]

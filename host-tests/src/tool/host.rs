@@ -116,8 +116,17 @@ pub fn settings_of(model: &Lowered) -> Settings<f64> {
                 equilibrate_enable: s.equilibration,
                 ..solver_core::conic::Settings::default()
             };
-            match s.refinement_tolerance {
+            let c = match s.refinement_tolerance {
                 Some(t) => c.with_refinement_tolerance(t),
+                None => c,
+            };
+            match s.subproblem_tolerance {
+                Some(t) => solver_core::conic::Settings {
+                    tol_gap_abs: t,
+                    tol_gap_rel: t,
+                    tol_feas: t,
+                    ..c
+                },
                 None => c,
             }
         },
