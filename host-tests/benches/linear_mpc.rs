@@ -8,22 +8,27 @@
 //!
 //! Each closed loop runs `RUNS` times; a step's time is its median over the
 //! runs, and the table gives the median, 99th percentile and maximum over
-//! the 200 steps (the peers: median of 5 runs). Neither solver is warm
-//! started (the runtime takes no initial point; Clarabel's interior-point
-//! method starts from its own point too).
+//! the 200 steps (the peers: median of 5 runs). The Riccati solver starts
+//! each step from the last solution shifted one stage (`solve_shifted`;
+//! the rows "cold starts" solve from its own initial point); the conic
+//! crate and Clarabel start from their own points.
 //!
 //! ```text
 //! cargo bench -p host-tests --bench linear_mpc
 //! cargo bench -p host-tests --bench linear_mpc -- --callgrind [fig8v|fig8|hover]
 //!     [--no-equilibrate] [--no-refine] [--tol-1e-8]
+//!     [--riccati [--floor F] | --riccati-cold] [--gap G]
 //! ```
 //!
 //! The `--callgrind` mode runs one closed loop of the generated crate at the
 //! per-step settings (or with equilibration or refinement off, or the
-//! default tolerances), then checks each step's input against Clarabel's
-//! for the same state; under `valgrind --tool=callgrind
-//! --toggle-collect='linear_mpc::Solver::solve'` it counts the instructions
-//! of the 200 solves only.
+//! default tolerances), or of the Riccati crate `linear_mpc_riccati` at
+//! the per-step settings of the tests (shifted starts, optionally with the
+//! warm-start floor `F`, or cold starts; `G` replaces the gap tolerances), then checks each step's input against Clarabel's for the same
+//! state; under `valgrind --tool=callgrind
+//! --toggle-collect='linear_mpc::Solver::solve'` (Riccati:
+//! `--toggle-collect='*lqip*Solver*run*'`) it counts the instructions of the
+//! 200 solves only.
 
 use host_tests::mpc::generated::{GENERATED_HORIZON, GeneratedStep};
 use host_tests::mpc::report::{TimedLoop, timed};
@@ -89,15 +94,43 @@ fn main() {
             settings.tol_gap_rel = d.tol_gap_rel;
             settings.tol_feas = d.tol_feas;
         }
-        let mut s: Box<dyn StepSolver> = if args.iter().any(|a| a == "--riccati") {
-            riccati(GENERATED_HORIZON, &settings)
+        // the Riccati crate at the per-step settings of the tests
+        let mut lq = riccati::step_settings();
+        if args.iter().any(|a| a == "--tol-1e-8") {
+            let d = solver_core::lqip::Settings::<f64>::new();
+            lq.tol_gap_abs = d.tol_gap_abs;
+            lq.tol_gap_rel = d.tol_gap_rel;
+            lq.tol_feas = d.tol_feas;
+        }
+        let value = |flag: &str| -> Option<f64> {
+            args.iter()
+                .position(|a| a == flag)
+                .and_then(|i| args.get(i + 1))
+                .and_then(|v| v.parse().ok())
+        };
+        if let Some(v) = value("--floor") {
+            lq.warm_start_floor = v;
+        }
+        if let Some(v) = value("--gap") {
+            lq.tol_gap_abs = v;
+            lq.tol_gap_rel = v;
+        }
+        let mut s: Box<dyn StepSolver> = if args.iter().any(|a| a == "--riccati-cold") {
+            Box::new(GeneratedRiccatiStep::with_settings(lq).cold())
+        } else if args.iter().any(|a| a == "--riccati") {
+            Box::new(GeneratedRiccatiStep::with_settings(lq))
         } else {
             Box::new(GeneratedStep::with_settings(settings))
         };
         let run = simulate(s.as_mut(), scenario, STEPS);
-        // the same loop at the per-step settings, outside the counted solves
-        let mut reference =
-            ClarabelStep::new(GENERATED_HORIZON, &step_settings()).expect("Clarabel setup");
+        // Clarabel at 1e-12, the reference of the tests
+        let tight = Settings {
+            tol_gap_abs: 1e-12,
+            tol_gap_rel: 1e-12,
+            tol_feas: 1e-12,
+            ..step_settings()
+        };
+        let mut reference = ClarabelStep::new(GENERATED_HORIZON, &tight).expect("Clarabel setup");
         let mut refs = Vec::new();
         let path = scenario.path();
         let mut worst_du: f64 = 0.0;
@@ -140,7 +173,7 @@ fn main() {
                 };
                 row(name, horizon, tol, &l);
                 if *tol == "1e-10" {
-                    // the per-step settings of the tests: gap 1e-11, residuals 1e-10
+                    // the per-step settings of the tests: gap 1e-13, residuals 1e-10
                     let per_step = riccati::step_settings();
                     let mut r: Box<dyn StepSolver> = match horizon {
                         10 => Box::new(RiccatiStep::<9>::with_settings(per_step)),
@@ -148,7 +181,14 @@ fn main() {
                         _ => Box::new(RiccatiStep::<29>::with_settings(per_step)),
                     };
                     let l = timed(r.as_mut(), scenario, RUNS);
-                    row(name, horizon, "gap 1e-11", &l);
+                    row(name, horizon, "gap 1e-13", &l);
+                    let mut r: Box<dyn StepSolver> = match horizon {
+                        10 => Box::new(RiccatiStep::<9>::with_settings(per_step).cold()),
+                        20 => Box::new(GeneratedRiccatiStep::with_settings(per_step).cold()),
+                        _ => Box::new(RiccatiStep::<29>::with_settings(per_step).cold()),
+                    };
+                    let l = timed(r.as_mut(), scenario, RUNS);
+                    row(&format!("{name}, cold starts"), horizon, "gap 1e-13", &l);
                 }
                 if only_riccati {
                     continue;

@@ -3,9 +3,12 @@
 //! (`shared/problems/linear_mpc.md`): the cold hover solve against the
 //! published optimum and Clarabel at N = 10, 20, 30; the closed loops with
 //! every step's input checked against Clarabel's for the same measured
-//! state; absent bounds and affine dynamics against Clarabel; bad input;
-//! single precision.
+//! state, with shifted and with cold starts; the crate's unrolled products
+//! against the dense ones; absent bounds and affine dynamics against
+//! Clarabel; bad input; single precision.
 
+// index loops over the matrices read like the formulas they check
+#![allow(clippy::needless_range_loop)]
 use host_tests::clarabel_ref;
 use host_tests::mpc::riccati::{
     GENERATED_RICCATI_HORIZON, GeneratedRiccatiStep, RiccatiStep, decision_vector, model,
@@ -14,7 +17,7 @@ use host_tests::mpc::riccati::{
 use host_tests::mpc::scenario::{STEPS, Scenario, simulate};
 use host_tests::mpc::step::{ClarabelStep, StepOutcome, StepSolver};
 use host_tests::mpc::{self, A, B, NU, NX, Q_DIAG, R_DIAG, U_MAX, X_MAX};
-use solver_core::lqip::{Bounds, Settings, Solver, Status};
+use solver_core::lqip::{Bounds, Dense, Dynamics, Settings, Solver, Status};
 
 /// Published optimum of the cold hover solve (Clarabel at 1e-10): N, J*,
 /// u0*, active input bounds.
@@ -114,7 +117,9 @@ fn generated_crate_holds_the_problem_data_and_solves_like_the_runtime() {
     let b = host.step(&mpc::HOVER_X0, &refs);
     assert_eq!(a.status, Status::Solved);
     assert_eq!(a.iterations, b.iterations);
-    assert_eq!(generated.solution(), host.solution());
+    // the crate's unrolled products round differently from the dense ones
+    let dz = max_abs_diff(generated.solution(), host.solution());
+    assert!(dz < 1e-9, "max |z_generated - z_runtime| = {dz:e}");
 
     // the crate's own settings (1e-8) solve it too, to the published J*
     let mut default = GeneratedRiccatiStep::with_crate_settings();
@@ -227,6 +232,135 @@ fn generated_crate_closed_loop_fig8() {
 fn generated_crate_closed_loop_hover_recovery() {
     let it = check_closed_loop(GeneratedRiccatiStep::new(), Scenario::Hover, 1e-6);
     assert!(it.iter().all(|&n| n <= 20), "{it:?}");
+}
+
+#[test]
+fn generated_crate_closed_loops_with_cold_starts() {
+    check_closed_loop(GeneratedRiccatiStep::new().cold(), Scenario::Fig8v, 1e-6);
+    check_closed_loop(GeneratedRiccatiStep::new().cold(), Scenario::Hover, 1e-6);
+}
+
+/// Deterministic pseudo-random values in [-1, 1].
+fn values(seed: u64, n: usize) -> Vec<f64> {
+    let mut state = seed;
+    (0..n)
+        .map(|_| {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+        })
+        .collect()
+}
+
+/// The crate's unrolled products against the dense products of the same
+/// `A` and `B` (and against the defining sums written out here).
+#[test]
+fn generated_products_match_the_dense_products() {
+    let mut fixed = linear_mpc_riccati::FixedDynamics;
+    let mut dense = Dense::<f64, NX, NU>::ZERO;
+    let model = linear_mpc_riccati::MODEL;
+    assert!(dense.prepare(&model));
+    assert!(fixed.prepare(&model));
+    for seed in 0..20 {
+        let v = values(seed, NX * NX + NX + NU + NU * NX);
+        let x: [f64; NX] = std::array::from_fn(|i| v[i]);
+        let u: [f64; NU] = std::array::from_fn(|i| v[NX + i]);
+        let mut s = [[0.0; NX]; NX];
+        for i in 0..NX {
+            for j in 0..=i {
+                s[i][j] = v[2 * NX + NU + i * NX + j];
+                s[j][i] = s[i][j];
+            }
+        }
+        let m: [[f64; NX]; NU] =
+            std::array::from_fn(|c| std::array::from_fn(|j| v[NX * NX + NX + NU + c * NX + j]));
+        let close = |a: &[f64], b: &[f64]| max_abs_diff(a, b) < 1e-13;
+        // A x and A'x by the defining sums
+        let ax: Vec<f64> = (0..NX)
+            .map(|i| (0..NX).map(|j| A[i][j] * x[j]).sum())
+            .collect();
+        let atx: Vec<f64> = (0..NX)
+            .map(|j| (0..NX).map(|i| A[i][j] * x[i]).sum())
+            .collect();
+        assert!(close(&fixed.a_x(&x), &ax));
+        assert!(close(&fixed.at_x(&x), &atx));
+        assert!(close(&fixed.b_u(&u), &dense.b_u(&u)));
+        assert!(close(&fixed.bt_x(&x), &dense.bt_x(&x)));
+        let flat = |m: &[[f64; NX]]| m.iter().flatten().copied().collect::<Vec<_>>();
+        assert!(close(&flat(&fixed.bt_m(&s)), &flat(&dense.bt_m(&s))));
+        let fm = fixed.m_b(&m);
+        let dm = dense.m_b(&m);
+        assert!(close(
+            &fm.iter().flatten().copied().collect::<Vec<_>>(),
+            &dm.iter().flatten().copied().collect::<Vec<_>>()
+        ));
+        let mut fo = [[0.0; NX]; NX];
+        let mut d_o = [[0.0; NX]; NX];
+        fixed.at_s_a(&s, &mut fo);
+        dense.at_s_a(&s, &mut d_o);
+        let mut atsa = [[0.0; NX]; NX];
+        for i in 0..NX {
+            for j in 0..NX {
+                for k in 0..NX {
+                    for l in 0..NX {
+                        atsa[i][j] += A[k][i] * s[k][l] * A[l][j];
+                    }
+                }
+            }
+        }
+        assert!(close(&flat(&fo), &flat(&atsa)));
+        assert!(close(&flat(&d_o), &flat(&atsa)));
+    }
+}
+
+/// The crate's products are those of its own `A` and `B` only: a solver
+/// whose model changed ends `InvalidInput`, and solves again once the
+/// model is restored.
+#[test]
+fn generated_solver_rejects_a_changed_model() {
+    let mut s = Box::new(linear_mpc_riccati::new_solver());
+    let refs = [mpc::HOVER_REFERENCE; linear_mpc_riccati::STAGES];
+    s.set_tracking(&mpc::HOVER_X0, &refs);
+    assert_eq!(s.solve().status, Status::Solved);
+    s.model_mut().a[0][4] *= 2.0;
+    assert_eq!(s.solve().status, Status::InvalidInput);
+    s.model_mut().a[0][4] = A[0][4];
+    s.model_mut().b[11][2] = 0.0;
+    assert_eq!(s.solve_shifted().status, Status::InvalidInput);
+    s.model_mut().b[11][2] = B[11][2];
+    assert_eq!(s.solve().status, Status::Solved);
+}
+
+/// A shifted start without a solved last step is the cold start, and a
+/// shifted start from the optimum of the same data ends at that optimum.
+#[test]
+fn shifted_start_falls_back_to_the_cold_start() {
+    let mut a = hover_solver::<19>();
+    let mut b = hover_solver::<19>();
+    let ia = a.solve();
+    let ib = b.solve_shifted();
+    assert_eq!(ia, ib);
+    assert_eq!(a.inputs(), b.inputs());
+    // an unsolved step: the next shifted start is cold again
+    b.settings_mut().max_iter = 1;
+    assert_eq!(b.solve_shifted().status, Status::MaxIterations);
+    b.settings_mut().max_iter = 100;
+    let ic = b.solve_shifted();
+    assert_eq!(ic, ia);
+    // the hover reference is constant: after the shift the optimum is
+    // that of x_0 = x_1, which Clarabel gives
+    let x1 = b.states()[0];
+    *b.x0_mut() = x1;
+    let info = b.solve_shifted();
+    assert_eq!(info.status, Status::Solved);
+    let mut z = Vec::new();
+    decision_vector(&b, &mut z);
+    let mut problem = mpc::hover_qp(20);
+    mpc::fill_b(&x1, &mut problem.b);
+    let reference = clarabel_ref::solve_with(&problem, &reference_settings());
+    let dz = max_abs_diff(&z, &reference.x);
+    assert!(dz < 1e-6, "max |z - z_clarabel| = {dz:e}");
 }
 
 #[test]

@@ -36,7 +36,7 @@ pub fn structural_hash(p: &MpcProblem) -> u64 {
 
 /// A literal that reads back to exactly `x` in `scalar` (shortest
 /// round-trip form). `x` is finite (checked when the file was read).
-fn real(x: f64, scalar: Scalar) -> TokenStream {
+pub(super) fn real(x: f64, scalar: Scalar) -> TokenStream {
     let text = match scalar {
         Scalar::F64 => format!("{x:?}"),
         Scalar::F32 => format!("{:?}", x as f32),
@@ -118,6 +118,8 @@ pub fn emit_lib(p: &MpcProblem, input: &str, scalar: Scalar) -> String {
         Scalar::F32 => (real(1e-5, scalar), real(1e-6, scalar)),
     };
     let step_fraction = real(0.99, scalar);
+    let floor = real(1e-3, scalar);
+    let dynamics = super::products::emit_dynamics(p, scalar);
     let file = quote! {
         #![doc = #header]
         #![doc = ""]
@@ -134,7 +136,7 @@ pub fn emit_lib(p: &MpcProblem, input: &str, scalar: Scalar) -> String {
         #![no_std]
         #![forbid(unsafe_code)]
         #![deny(missing_docs)]
-        use ::solver_core::lqip::{Bounds, Model, Settings};
+        use ::solver_core::lqip::{Bounds, Dynamics, Model, Settings};
         /// The scalar of this crate.
         pub type Real = #real_ty;
         /// Structural hash of the problem (sizes, bounds and model values).
@@ -182,13 +184,17 @@ pub fn emit_lib(p: &MpcProblem, input: &str, scalar: Scalar) -> String {
             tol_gap_rel: #tol,
             tol_infeas: #tol,
             min_step: #min_step,
+            warm_start_floor: #floor,
         };
-        /// The solver at this problem's sizes.
-        pub type Solver = ::solver_core::lqip::Solver<Real, NX, NU, STAGES>;
+        #dynamics
+        /// The solver at this problem's sizes, with the products of
+        /// [`FixedDynamics`].
+        pub type Solver = ::solver_core::lqip::Solver<Real, NX, NU, STAGES, FixedDynamics>;
         /// A solver of [`MODEL`] with [`SETTINGS`] and zero runtime data
-        /// (`const`: it can initialize a `static`).
+        /// (`const`: it can initialize a `static`). Its model's `A` and `B`
+        /// must stay [`A`] and [`B`] (else a solve ends `InvalidInput`).
         pub const fn new_solver() -> Solver {
-            Solver::new(MODEL, SETTINGS)
+            Solver::with_dynamics(MODEL, SETTINGS, FixedDynamics)
         }
         /// Size of [`Solver`] in bytes (all of its storage).
         pub const STORAGE_BYTES: usize = core::mem::size_of::<Solver>();

@@ -19,6 +19,7 @@
 //! instead be given as diagonals `q_diag`, `q_terminal_diag`, `r_diag`.
 
 mod emit;
+mod products;
 
 pub mod cli;
 

@@ -13,7 +13,7 @@
 #![no_std]
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
-use ::solver_core::lqip::{Bounds, Model, Settings};
+use ::solver_core::lqip::{Bounds, Dynamics, Model, Settings};
 /// The scalar of this crate.
 pub type Real = f64;
 /// Structural hash of the problem (sizes, bounds and model values).
@@ -166,13 +166,253 @@ pub const SETTINGS: Settings<Real> = Settings {
     tol_gap_rel: 1e-8,
     tol_infeas: 1e-8,
     min_step: 1e-10,
+    warm_start_floor: 0.001,
 };
-/// The solver at this problem's sizes.
-pub type Solver = ::solver_core::lqip::Solver<Real, NX, NU, STAGES>;
+/// The products with [`A`] and [`B`] over their nonzeros, the
+/// values written into the code. [`Dynamics::prepare`] accepts a
+/// model only if its `A` and `B` are exactly [`A`] and [`B`].
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct FixedDynamics;
+#[allow(clippy::needless_range_loop)]
+impl Dynamics<Real, NX, NU> for FixedDynamics {
+    fn prepare(&mut self, model: &Model<Real, NX, NU>) -> bool {
+        model.a == A && model.b == B
+    }
+    #[inline(always)]
+    fn a_x(&self, x: &[Real; NX]) -> [Real; NX] {
+        [
+            x[0] + 0.003924 * x[4] + 0.02 * x[6] + 1.31e-5 * x[10],
+            x[1] - 0.003924 * x[3] + 0.02 * x[7] - 1.31e-5 * x[9],
+            x[2] + 0.02 * x[8],
+            x[3] + 0.01 * x[9],
+            x[4] + 0.01 * x[10],
+            x[5] + 0.01 * x[11],
+            0.3924 * x[4] + x[6] + 0.001962 * x[10],
+            -0.3924 * x[3] + x[7] - 0.001962 * x[9],
+            x[8],
+            x[9],
+            x[10],
+            x[11],
+        ]
+    }
+    #[inline(always)]
+    fn at_x(&self, v: &[Real; NX]) -> [Real; NX] {
+        [
+            v[0],
+            v[1],
+            v[2],
+            -0.003924 * v[1] + v[3] - 0.3924 * v[7],
+            0.003924 * v[0] + v[4] + 0.3924 * v[6],
+            v[5],
+            0.02 * v[0] + v[6],
+            0.02 * v[1] + v[7],
+            0.02 * v[2] + v[8],
+            -1.31e-5 * v[1] + 0.01 * v[3] - 0.001962 * v[7] + v[9],
+            1.31e-5 * v[0] + 0.01 * v[4] + 0.001962 * v[6] + v[10],
+            0.01 * v[5] + v[11],
+        ]
+    }
+    #[inline(always)]
+    fn b_u(&self, u: &[Real; NU]) -> [Real; NX] {
+        [
+            -1.81e-5 * u[0] + 1.99e-5 * u[1] + 1.82e-5 * u[2] - 2e-5 * u[3],
+            1.8e-5 * u[0] + 1.98e-5 * u[1] - 1.8e-5 * u[2] - 1.98e-5 * u[3],
+            0.0008409 * u[0] + 0.0008409 * u[1] + 0.0008409 * u[2] + 0.0008409 * u[3],
+            -0.0275355 * u[0] - 0.0303234 * u[1] + 0.0275663 * u[2] + 0.0302926 * u[3],
+            -0.0276707 * u[0] + 0.0304278 * u[1] + 0.027757 * u[2] - 0.0305141 * u[3],
+            0.0019748 * u[0] - 0.0007224 * u[1] - 0.0027844 * u[2] + 0.001532 * u[3],
+            -0.0036193 * u[0] + 0.00398 * u[1] + 0.0036306 * u[2] - 0.0039912 * u[3],
+            0.0036016 * u[0] + 0.0039663 * u[1] - 0.0036057 * u[2] - 0.0039623 * u[3],
+            0.0840857 * u[0] + 0.0840857 * u[1] + 0.0840857 * u[2] + 0.0840857 * u[3],
+            -5.5070921 * u[0] - 6.0646807 * u[1] + 5.5132527 * u[2] + 6.0585201 * u[3],
+            -5.5341404 * u[0] + 6.0855684 * u[1] + 5.55139 * u[2] - 6.102818 * u[3],
+            0.3949542 * u[0] - 0.1444728 * u[1] - 0.5568752 * u[2] + 0.3063938 * u[3],
+        ]
+    }
+    #[inline(always)]
+    fn bt_x(&self, v: &[Real; NX]) -> [Real; NU] {
+        [
+            -1.81e-5 * v[0] + 1.8e-5 * v[1] + 0.0008409 * v[2]
+                - 0.0275355 * v[3]
+                - 0.0276707 * v[4]
+                + 0.0019748 * v[5]
+                - 0.0036193 * v[6]
+                + 0.0036016 * v[7]
+                + 0.0840857 * v[8]
+                - 5.5070921 * v[9]
+                - 5.5341404 * v[10]
+                + 0.3949542 * v[11],
+            1.99e-5 * v[0] + 1.98e-5 * v[1] + 0.0008409 * v[2] - 0.0303234 * v[3]
+                + 0.0304278 * v[4]
+                - 0.0007224 * v[5]
+                + 0.00398 * v[6]
+                + 0.0039663 * v[7]
+                + 0.0840857 * v[8]
+                - 6.0646807 * v[9]
+                + 6.0855684 * v[10]
+                - 0.1444728 * v[11],
+            1.82e-5 * v[0] - 1.8e-5 * v[1] + 0.0008409 * v[2] + 0.0275663 * v[3] + 0.027757 * v[4]
+                - 0.0027844 * v[5]
+                + 0.0036306 * v[6]
+                - 0.0036057 * v[7]
+                + 0.0840857 * v[8]
+                + 5.5132527 * v[9]
+                + 5.55139 * v[10]
+                - 0.5568752 * v[11],
+            -2e-5 * v[0] - 1.98e-5 * v[1] + 0.0008409 * v[2] + 0.0302926 * v[3] - 0.0305141 * v[4]
+                + 0.001532 * v[5]
+                - 0.0039912 * v[6]
+                - 0.0039623 * v[7]
+                + 0.0840857 * v[8]
+                + 6.0585201 * v[9]
+                - 6.102818 * v[10]
+                + 0.3063938 * v[11],
+        ]
+    }
+    #[inline(always)]
+    fn bt_m(&self, m: &[[Real; NX]; NX]) -> [[Real; NX]; NU] {
+        let mut out = [[0.0; NX]; NU];
+        for j in 0..NX {
+            out[0][j] = -1.81e-5 * m[0][j] + 1.8e-5 * m[1][j] + 0.0008409 * m[2][j]
+                - 0.0275355 * m[3][j]
+                - 0.0276707 * m[4][j]
+                + 0.0019748 * m[5][j]
+                - 0.0036193 * m[6][j]
+                + 0.0036016 * m[7][j]
+                + 0.0840857 * m[8][j]
+                - 5.5070921 * m[9][j]
+                - 5.5341404 * m[10][j]
+                + 0.3949542 * m[11][j];
+            out[1][j] = 1.99e-5 * m[0][j] + 1.98e-5 * m[1][j] + 0.0008409 * m[2][j]
+                - 0.0303234 * m[3][j]
+                + 0.0304278 * m[4][j]
+                - 0.0007224 * m[5][j]
+                + 0.00398 * m[6][j]
+                + 0.0039663 * m[7][j]
+                + 0.0840857 * m[8][j]
+                - 6.0646807 * m[9][j]
+                + 6.0855684 * m[10][j]
+                - 0.1444728 * m[11][j];
+            out[2][j] = 1.82e-5 * m[0][j] - 1.8e-5 * m[1][j]
+                + 0.0008409 * m[2][j]
+                + 0.0275663 * m[3][j]
+                + 0.027757 * m[4][j]
+                - 0.0027844 * m[5][j]
+                + 0.0036306 * m[6][j]
+                - 0.0036057 * m[7][j]
+                + 0.0840857 * m[8][j]
+                + 5.5132527 * m[9][j]
+                + 5.55139 * m[10][j]
+                - 0.5568752 * m[11][j];
+            out[3][j] =
+                -2e-5 * m[0][j] - 1.98e-5 * m[1][j] + 0.0008409 * m[2][j] + 0.0302926 * m[3][j]
+                    - 0.0305141 * m[4][j]
+                    + 0.001532 * m[5][j]
+                    - 0.0039912 * m[6][j]
+                    - 0.0039623 * m[7][j]
+                    + 0.0840857 * m[8][j]
+                    + 6.0585201 * m[9][j]
+                    - 6.102818 * m[10][j]
+                    + 0.3063938 * m[11][j];
+        }
+        out
+    }
+    #[inline(always)]
+    fn m_b(&self, m: &[[Real; NX]; NU]) -> [[Real; NU]; NU] {
+        let mut out = [[0.0; NU]; NU];
+        for (out_row, m_row) in out.iter_mut().zip(m) {
+            *out_row = [
+                -1.81e-5 * m_row[0] + 1.8e-5 * m_row[1] + 0.0008409 * m_row[2]
+                    - 0.0275355 * m_row[3]
+                    - 0.0276707 * m_row[4]
+                    + 0.0019748 * m_row[5]
+                    - 0.0036193 * m_row[6]
+                    + 0.0036016 * m_row[7]
+                    + 0.0840857 * m_row[8]
+                    - 5.5070921 * m_row[9]
+                    - 5.5341404 * m_row[10]
+                    + 0.3949542 * m_row[11],
+                1.99e-5 * m_row[0] + 1.98e-5 * m_row[1] + 0.0008409 * m_row[2]
+                    - 0.0303234 * m_row[3]
+                    + 0.0304278 * m_row[4]
+                    - 0.0007224 * m_row[5]
+                    + 0.00398 * m_row[6]
+                    + 0.0039663 * m_row[7]
+                    + 0.0840857 * m_row[8]
+                    - 6.0646807 * m_row[9]
+                    + 6.0855684 * m_row[10]
+                    - 0.1444728 * m_row[11],
+                1.82e-5 * m_row[0] - 1.8e-5 * m_row[1]
+                    + 0.0008409 * m_row[2]
+                    + 0.0275663 * m_row[3]
+                    + 0.027757 * m_row[4]
+                    - 0.0027844 * m_row[5]
+                    + 0.0036306 * m_row[6]
+                    - 0.0036057 * m_row[7]
+                    + 0.0840857 * m_row[8]
+                    + 5.5132527 * m_row[9]
+                    + 5.55139 * m_row[10]
+                    - 0.5568752 * m_row[11],
+                -2e-5 * m_row[0] - 1.98e-5 * m_row[1] + 0.0008409 * m_row[2] + 0.0302926 * m_row[3]
+                    - 0.0305141 * m_row[4]
+                    + 0.001532 * m_row[5]
+                    - 0.0039912 * m_row[6]
+                    - 0.0039623 * m_row[7]
+                    + 0.0840857 * m_row[8]
+                    + 6.0585201 * m_row[9]
+                    - 6.102818 * m_row[10]
+                    + 0.3063938 * m_row[11],
+            ];
+        }
+        out
+    }
+    #[inline(always)]
+    fn at_s_a(&self, s: &[[Real; NX]; NX], out: &mut [[Real; NX]; NX]) {
+        let mut ats = [[0.0; NX]; NX];
+        for i in 0..NX {
+            ats[0][i] = s[0][i];
+            ats[1][i] = s[1][i];
+            ats[2][i] = s[2][i];
+            ats[3][i] = -0.003924 * s[1][i] + s[3][i] - 0.3924 * s[7][i];
+            ats[4][i] = 0.003924 * s[0][i] + s[4][i] + 0.3924 * s[6][i];
+            ats[5][i] = s[5][i];
+            ats[6][i] = 0.02 * s[0][i] + s[6][i];
+            ats[7][i] = 0.02 * s[1][i] + s[7][i];
+            ats[8][i] = 0.02 * s[2][i] + s[8][i];
+            ats[9][i] = -1.31e-5 * s[1][i] + 0.01 * s[3][i] - 0.001962 * s[7][i] + s[9][i];
+            ats[10][i] = 1.31e-5 * s[0][i] + 0.01 * s[4][i] + 0.001962 * s[6][i] + s[10][i];
+            ats[11][i] = 0.01 * s[5][i] + s[11][i];
+        }
+        let mut sa = [[0.0; NX]; NX];
+        for (i, row) in ats.iter().enumerate() {
+            for (j, v) in row.iter().enumerate() {
+                sa[j][i] = *v;
+            }
+        }
+        for j in 0..NX {
+            out[0][j] = sa[0][j];
+            out[1][j] = sa[1][j];
+            out[2][j] = sa[2][j];
+            out[3][j] = -0.003924 * sa[1][j] + sa[3][j] - 0.3924 * sa[7][j];
+            out[4][j] = 0.003924 * sa[0][j] + sa[4][j] + 0.3924 * sa[6][j];
+            out[5][j] = sa[5][j];
+            out[6][j] = 0.02 * sa[0][j] + sa[6][j];
+            out[7][j] = 0.02 * sa[1][j] + sa[7][j];
+            out[8][j] = 0.02 * sa[2][j] + sa[8][j];
+            out[9][j] = -1.31e-5 * sa[1][j] + 0.01 * sa[3][j] - 0.001962 * sa[7][j] + sa[9][j];
+            out[10][j] = 1.31e-5 * sa[0][j] + 0.01 * sa[4][j] + 0.001962 * sa[6][j] + sa[10][j];
+            out[11][j] = 0.01 * sa[5][j] + sa[11][j];
+        }
+    }
+}
+/// The solver at this problem's sizes, with the products of
+/// [`FixedDynamics`].
+pub type Solver = ::solver_core::lqip::Solver<Real, NX, NU, STAGES, FixedDynamics>;
 /// A solver of [`MODEL`] with [`SETTINGS`] and zero runtime data
-/// (`const`: it can initialize a `static`).
+/// (`const`: it can initialize a `static`). Its model's `A` and `B`
+/// must stay [`A`] and [`B`] (else a solve ends `InvalidInput`).
 pub const fn new_solver() -> Solver {
-    Solver::new(MODEL, SETTINGS)
+    Solver::with_dynamics(MODEL, SETTINGS, FixedDynamics)
 }
 /// Size of [`Solver`] in bytes (all of its storage).
 pub const STORAGE_BYTES: usize = core::mem::size_of::<Solver>();

@@ -1,7 +1,7 @@
 //! The stage-wise Riccati interior-point method (`solver_core::lqip`) on
 //! the MPC problem, as a [`StepSolver`] of any horizon `H + 1`.
 
-use solver_core::lqip::{Bounds, Model, Settings, Solver};
+use solver_core::lqip::{Bounds, Dynamics, Model, Settings, Solver};
 
 use super::step::{StepOutcome, StepSolver};
 use super::{A, B, NU, NX, Q_DIAG, R_DIAG, U_MAX, X_MAX, u_index, x_index};
@@ -43,25 +43,28 @@ pub fn model<T: solver_core::Float>() -> Model<T, NX, NU> {
     }
 }
 
-/// The per-step settings: complementarity at `1e-11`, residuals at
-/// `1e-10`. In the saturated hover transient (N = 20) the inputs then lie
-/// within 9.7e-7 of the exact optimum (measured against the same solver at
-/// 1e-14, which Clarabel at 1e-12 matches to 5e-8); at `1e-10` they lie up
-/// to 6.4e-6 from it (Clarabel at 1e-10: 5.3e-6), for 14 % fewer
-/// iterations.
+/// The per-step settings: complementarity at `1e-13`, residuals at
+/// `1e-10`. The cost is flat along weakly active input bounds, so the
+/// inputs of the saturated hover transient (N = 20) are only as accurate as
+/// the complementarity: against Clarabel at 1e-12 they lie within 5.0e-8
+/// (shifted starts) and 4.6e-8 (cold starts) at `1e-13`, 9.9e-8 and 6.1e-7
+/// at `1e-12`, 2.3e-6 and 5.3e-6 at `1e-11` (2 % fewer iterations).
 pub fn step_settings() -> Settings<f64> {
     Settings {
         tol_feas: 1e-10,
-        tol_gap_abs: 1e-11,
-        tol_gap_rel: 1e-11,
+        tol_gap_abs: 1e-13,
+        tol_gap_rel: 1e-13,
         ..Settings::new()
     }
 }
 
 /// `solver_core::lqip` with `H` stages (horizon `H + 1`), on the heap.
+/// Each step after the first starts from the last solution shifted one
+/// stage ([`Solver::solve_shifted`]) unless made [`RiccatiStep::cold`].
 pub struct RiccatiStep<const H: usize> {
     solver: Box<Solver<f64, NX, NU, H>>,
     z: Vec<f64>,
+    shifted: bool,
 }
 
 impl<const H: usize> RiccatiStep<H> {
@@ -75,7 +78,14 @@ impl<const H: usize> RiccatiStep<H> {
         RiccatiStep {
             solver: Box::new(Solver::new(model(), settings)),
             z: vec![0.0; (NX + NU) * H],
+            shifted: true,
         }
+    }
+
+    /// Every step starts cold ([`Solver::solve`]).
+    pub fn cold(mut self) -> Self {
+        self.shifted = false;
+        self
     }
 
     /// The solver.
@@ -92,8 +102,8 @@ impl<const H: usize> Default for RiccatiStep<H> {
 
 /// Writes the runtime data of one step into an `lqip` solver: `x_0` and
 /// `q_k = -Q r_k` (missing references count as zero).
-pub fn set_step_data<T: solver_core::Float, const H: usize>(
-    solver: &mut Solver<T, NX, NU, H>,
+pub fn set_step_data<T: solver_core::Float, const H: usize, D: Dynamics<T, NX, NU>>(
+    solver: &mut Solver<T, NX, NU, H, D>,
     x0: &[f64; NX],
     refs: &[[f64; NX]],
 ) {
@@ -111,8 +121,8 @@ pub fn set_step_data<T: solver_core::Float, const H: usize>(
 
 /// The decision vector `z = [u_0, x_1, ..., u_{N-2}, x_{N-1}]` of an
 /// `lqip` solution.
-pub fn decision_vector<T: solver_core::Float, const H: usize>(
-    solver: &Solver<T, NX, NU, H>,
+pub fn decision_vector<T: solver_core::Float, const H: usize, D: Dynamics<T, NX, NU>>(
+    solver: &Solver<T, NX, NU, H, D>,
     z: &mut Vec<f64>,
 ) {
     z.clear();
@@ -134,7 +144,11 @@ impl<const H: usize> StepSolver for RiccatiStep<H> {
 
     fn step(&mut self, x0: &[f64; NX], refs: &[[f64; NX]]) -> StepOutcome {
         set_step_data(&mut self.solver, x0, refs);
-        let info = self.solver.solve();
+        let info = if self.shifted {
+            self.solver.solve_shifted()
+        } else {
+            self.solver.solve()
+        };
         decision_vector(&self.solver, &mut self.z);
         StepOutcome {
             status: info.status,
@@ -151,10 +165,11 @@ impl<const H: usize> StepSolver for RiccatiStep<H> {
 
 /// The committed generated crate `linear_mpc_riccati` (N = 20) as a
 /// [`StepSolver`], with its default settings tightened to the per-step
-/// tolerances ([`step_settings`]).
+/// tolerances ([`step_settings`]); shifted starts as [`RiccatiStep`].
 pub struct GeneratedRiccatiStep {
     solver: Box<linear_mpc_riccati::Solver>,
     z: Vec<f64>,
+    shifted: bool,
 }
 
 /// Horizon of the generated crate `linear_mpc_riccati`.
@@ -173,7 +188,14 @@ impl GeneratedRiccatiStep {
         GeneratedRiccatiStep {
             solver,
             z: Vec::new(),
+            shifted: true,
         }
+    }
+
+    /// Every step starts cold ([`Solver::solve`]).
+    pub fn cold(mut self) -> Self {
+        self.shifted = false;
+        self
     }
 
     /// The crate's solver with its own default settings (1e-8).
@@ -204,7 +226,11 @@ impl StepSolver for GeneratedRiccatiStep {
             *dst = *r;
         }
         self.solver.set_tracking(x0, &reference);
-        let info = self.solver.solve();
+        let info = if self.shifted {
+            self.solver.solve_shifted()
+        } else {
+            self.solver.solve()
+        };
         decision_vector(&self.solver, &mut self.z);
         StepOutcome {
             status: info.status,

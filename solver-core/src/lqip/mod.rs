@@ -18,11 +18,15 @@
 //! linear-quadratic problem in the step, with the barrier diagonal
 //! `z_u / s_u + z_l / s_l` added to `Q_k` and `R`, solved by one backward
 //! Riccati recursion (factor) and two backward/forward passes (predictor,
-//! corrector). All blocks are dense and fixed-size (`NX x NX`, `NU x NX`,
-//! `NU x NU`), so the compiler unrolls and vectorizes the kernels; exact
-//! zeros of `A'` are skipped in the `A' M` products, which halves the
-//! recursion's work for a sparse `A`. Work per iteration is
-//! `O(H (NX^2 (nnz(A) / NX + NU)))`; storage is `O(H NX NU)`.
+//! corrector). The initial point's system depends on the model only; its
+//! factor is kept between solves until [`Solver::model_mut`] is called.
+//! All blocks are fixed-size (`NX x NX`, `NU x NX`, `NU x NU`), so the
+//! compiler unrolls and vectorizes the kernels. Every product with `A`
+//! and `B` goes through a [`Dynamics`]: [`Dense`] forms them from the
+//! model's arrays (skipping exact zeros of `A` in `A'SA`); a generated
+//! crate supplies straight-line code over the nonzeros of its fixed `A`
+//! and `B`. Work per iteration is `O(H NX (nnz(A) + NX NU))`; storage is
+//! `O(H NX^2)`.
 //!
 //! `Q`, `Q_terminal` and `R` are dense symmetric matrices; `R` must be
 //! positive definite and `Q`, `Q_terminal` positive semidefinite (a
@@ -35,11 +39,13 @@
 // loops and reads like the formulas.
 #![allow(clippy::needless_range_loop)]
 
+mod dynamics;
 mod riccati;
 mod slacks;
 mod solver;
 
 pub use crate::conic::Status;
+pub use dynamics::{Dense, Dynamics};
 pub use solver::Solver;
 
 use crate::float::Float;
@@ -129,7 +135,9 @@ impl<T: Float, const NX: usize, const NU: usize> Model<T, NX, NU> {
 pub struct Settings<T> {
     /// Hard limit on interior-point iterations.
     pub max_iter: usize,
-    /// Fraction of the step to the boundary of the positive orthant.
+    /// Fraction of the step to the boundary of the positive orthant; the
+    /// method takes `max(max_step_fraction, 1 - mu)` of it, so the steps
+    /// approach the boundary as the mean complementarity `mu` vanishes.
     pub max_step_fraction: T,
     /// Relative primal and dual residual tolerance.
     pub tol_feas: T,
@@ -142,6 +150,9 @@ pub struct Settings<T> {
     /// Smallest step length before the solve ends
     /// [`Status::NumericalError`].
     pub min_step: T,
+    /// Smallest slack and multiplier of a present bound at the start of
+    /// [`Solver::solve_shifted`].
+    pub warm_start_floor: T,
 }
 
 impl<T: Float> Settings<T> {
@@ -157,6 +168,7 @@ impl<T: Float> Settings<T> {
             tol_gap_rel: f(1e-8),
             tol_infeas: f(1e-8),
             min_step: f(1e-10),
+            warm_start_floor: f(1e-3),
         }
     }
 

@@ -6,41 +6,40 @@
 //! subject to dx_{k+1} = A dx_k + B du_k + e_k,   dx_0 = 0
 //! ```
 //!
-//! Factor (once per iteration, backward): with `P = P_{k+1}`,
-//! `Quu = R + D^u_k + B'PB = L L'`, `Y_k = L^{-1} B'PA`,
-//! `P_k = Q_k + D^x_k + A'PA - Y_k'Y_k`, and `P e_k` kept for the solves.
-//! Solve (per right-hand side): backward `t = P e_k + p_{k+1}`,
-//! `w_k = L^{-1}(gu_k + B't)`, `p_k = gx_k + A't - Y_k'w_k`; forward
-//! `du_k = -L'^{-1}(Y_k dx_k + w_k)`, `dx_{k+1} = A dx_k + B du_k + e_k`;
-//! costates `dl_k = (Q_k + D^x_k) dx_k + gx_k + A' dl_{k+1}`.
+//! Factor (backward, once per barrier diagonal): with `P = P_{k+1}`,
+//! `Quu = R + D^u_k + B'PB = L L'`, `Z' = L^{-1} B'P`,
+//! `P_k = Q_k + D^x_k + A'(P - Z Z')A`; `P_{k+1}` is kept per stage.
+//! [`Riccati::set_residual`] forms `P_{k+1} e_k` for the dynamics
+//! residuals. Solve (per right-hand side): backward `t = P e_k + p_{k+1}`,
+//! `w_k = L^{-1}(gu_k + B't)`, `p_k = gx_k + A'(t - Z w_k)`; forward
+//! `du_k = -L'^{-1}(Z'A dx_k + w_k)`, `dx_{k+1} = A dx_k + B du_k + e_k`;
+//! costates `dl_k = (Q_k + D^x_k) dx_k + gx_k + A' dl_{k+1}`. Every product
+//! with `A` or `B` goes through [`Dynamics`].
 
+use super::dynamics::Dynamics;
 use super::{Model, axpy, dot, mul_rows};
 use crate::float::Float;
 
-/// The factor of one Newton system and its scratch blocks.
+/// The factor of one Newton system.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Riccati<T, const NX: usize, const NU: usize, const H: usize> {
     /// Cholesky factors `L_k` (lower triangle, row-major) of `Quu_k`.
     chol: [[[T; NU]; NU]; H],
-    /// `Y_k = L_k^{-1} B'P_{k+1}A`.
-    y: [[[T; NX]; NU]; H],
+    /// `1 / L_k[i][i]`.
+    inv_diag: [[T; NU]; H],
+    /// `Z_k' = L_k^{-1} B'P_{k+1}` (rows: the columns of `Z_k`).
+    zt: [[[T; NX]; NU]; H],
+    /// `P_{k+1}` of stage `k`.
+    p: [[[T; NX]; NX]; H],
     /// `P_{k+1} e_k`.
     pe: [[T; NX]; H],
     /// `w_k` of the last solve.
     w: [[T; NU]; H],
-    /// Cost-to-go matrix of the recursion.
-    p: [[T; NX]; NX],
-    /// `A'P`, then `PA`.
-    scratch: [[T; NX]; NX],
-    scratch_t: [[T; NX]; NX],
 }
 
-/// Derived model data: `A'`, `B'` for row-oriented products, and whether
-/// the weights are diagonal.
+/// Whether the weights are diagonal, for `Q_k x`.
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct Transposed<T, const NX: usize, const NU: usize> {
-    pub at: [[T; NX]; NX],
-    pub bt: [[T; NX]; NU],
+pub(crate) struct WeightShape {
     q_diagonal: bool,
     q_terminal_diagonal: bool,
 }
@@ -51,24 +50,27 @@ fn is_diagonal<T: Float, const N: usize>(m: &[[T; N]; N]) -> bool {
         .all(|(i, row)| row.iter().enumerate().all(|(j, v)| i == j || *v == T::ZERO))
 }
 
-impl<T: Float, const NX: usize, const NU: usize> Transposed<T, NX, NU> {
-    pub const ZERO: Self = Transposed {
-        at: [[T::ZERO; NX]; NX],
-        bt: [[T::ZERO; NX]; NU],
+impl WeightShape {
+    pub const DENSE: Self = WeightShape {
         q_diagonal: false,
         q_terminal_diagonal: false,
     };
 
-    pub fn set(&mut self, model: &Model<T, NX, NU>) {
-        self.at = super::transpose(&model.a);
-        self.bt = super::transpose(&model.b);
-        self.q_diagonal = is_diagonal(&model.q);
-        self.q_terminal_diagonal = is_diagonal(&model.q_terminal);
+    pub fn of<T: Float, const NX: usize, const NU: usize>(model: &Model<T, NX, NU>) -> Self {
+        WeightShape {
+            q_diagonal: is_diagonal(&model.q),
+            q_terminal_diagonal: is_diagonal(&model.q_terminal),
+        }
     }
 
     /// `Q_k x` (`Q_terminal x` when `terminal`).
     #[inline(always)]
-    pub fn q_times(&self, model: &Model<T, NX, NU>, terminal: bool, x: &[T; NX]) -> [T; NX] {
+    pub fn q_times<T: Float, const NX: usize, const NU: usize>(
+        &self,
+        model: &Model<T, NX, NU>,
+        terminal: bool,
+        x: &[T; NX],
+    ) -> [T; NX] {
         let (q, diagonal) = if terminal {
             (&model.q_terminal, self.q_terminal_diagonal)
         } else {
@@ -86,52 +88,11 @@ impl<T: Float, const NX: usize, const NU: usize> Transposed<T, NX, NU> {
     }
 }
 
-/// `out = A' M` with `at = A'`, skipping exact zeros of `A'`.
-#[inline(always)]
-fn at_times<T: Float, const NX: usize, const C: usize>(
-    at: &[[T; NX]; NX],
-    m: &[[T; C]; NX],
-    out: &mut [[T; C]; NX],
-) {
-    for (out_row, at_row) in out.iter_mut().zip(at) {
-        *out_row = [T::ZERO; C];
-        for (a, m_row) in at_row.iter().zip(m) {
-            if *a != T::ZERO {
-                axpy(out_row, *a, m_row);
-            }
-        }
-    }
-}
-
-/// Solves `L y = b` in place (`L` lower triangular, row-major).
-#[inline(always)]
-fn forward_sub<T: Float, const NU: usize>(l: &[[T; NU]; NU], b: &mut [T; NU]) {
-    for i in 0..NU {
-        let mut s = b[i];
-        for j in 0..i {
-            s -= l[i][j] * b[j];
-        }
-        b[i] = s / l[i][i];
-    }
-}
-
-/// Solves `L' y = b` in place.
-#[inline(always)]
-fn backward_sub<T: Float, const NU: usize>(l: &[[T; NU]; NU], b: &mut [T; NU]) {
-    for i in (0..NU).rev() {
-        let mut s = b[i];
-        for j in i + 1..NU {
-            s -= l[j][i] * b[j];
-        }
-        b[i] = s / l[i][i];
-    }
-}
-
 /// In-place Cholesky `M = L L'` of a symmetric matrix (lower triangle
-/// read, `L` written there, upper triangle zeroed). False when a pivot is
-/// not positive or not finite.
+/// read, `L` written there, upper triangle zeroed); `inv` gets the
+/// reciprocal pivots. False when a pivot is not positive or not finite.
 #[inline(always)]
-fn cholesky<T: Float, const NU: usize>(m: &mut [[T; NU]; NU]) -> bool {
+fn cholesky<T: Float, const NU: usize>(m: &mut [[T; NU]; NU], inv: &mut [T; NU]) -> bool {
     for j in 0..NU {
         let mut d = m[j][j];
         for k in 0..j {
@@ -141,13 +102,15 @@ fn cholesky<T: Float, const NU: usize>(m: &mut [[T; NU]; NU]) -> bool {
             return false;
         }
         let d = d.sqrt();
+        let id = T::ONE / d;
         m[j][j] = d;
+        inv[j] = id;
         for i in j + 1..NU {
             let mut s = m[i][j];
             for k in 0..j {
                 s -= m[i][k] * m[j][k];
             }
-            m[i][j] = s / d;
+            m[i][j] = s * id;
         }
         for k in j + 1..NU {
             m[j][k] = T::ZERO;
@@ -156,101 +119,131 @@ fn cholesky<T: Float, const NU: usize>(m: &mut [[T; NU]; NU]) -> bool {
     true
 }
 
+/// Solves `L y = b` in place (`L` lower triangular, row-major, `inv` its
+/// reciprocal diagonal).
+#[inline(always)]
+fn forward_sub<T: Float, const NU: usize>(l: &[[T; NU]; NU], inv: &[T; NU], b: &mut [T; NU]) {
+    for i in 0..NU {
+        let mut s = b[i];
+        for j in 0..i {
+            s -= l[i][j] * b[j];
+        }
+        b[i] = s * inv[i];
+    }
+}
+
+/// Solves `L' y = b` in place.
+#[inline(always)]
+fn backward_sub<T: Float, const NU: usize>(l: &[[T; NU]; NU], inv: &[T; NU], b: &mut [T; NU]) {
+    for i in (0..NU).rev() {
+        let mut s = b[i];
+        for j in i + 1..NU {
+            s -= l[j][i] * b[j];
+        }
+        b[i] = s * inv[i];
+    }
+}
+
 impl<T: Float, const NX: usize, const NU: usize, const H: usize> Riccati<T, NX, NU, H> {
     pub const ZERO: Self = Riccati {
         chol: [[[T::ZERO; NU]; NU]; H],
-        y: [[[T::ZERO; NX]; NU]; H],
+        inv_diag: [[T::ZERO; NU]; H],
+        zt: [[[T::ZERO; NX]; NU]; H],
+        p: [[[T::ZERO; NX]; NX]; H],
         pe: [[T::ZERO; NX]; H],
         w: [[T::ZERO; NU]; H],
-        p: [[T::ZERO; NX]; NX],
-        scratch: [[T::ZERO; NX]; NX],
-        scratch_t: [[T::ZERO; NX]; NX],
     };
 
-    /// Backward recursion for the barrier diagonals `dx` (of `x_1..x_H`),
-    /// `du` (of `u_0..u_{H-1}`) and the dynamics residuals `e`. False when
-    /// an input block is not positive definite.
-    pub fn factor(
+    /// Backward recursion for the barrier diagonals `dx` (of `x_1..x_H`)
+    /// and `du` (of `u_0..u_{H-1}`). False when an input block is not
+    /// positive definite.
+    pub fn factor<D: Dynamics<T, NX, NU>>(
         &mut self,
         model: &Model<T, NX, NU>,
-        tr: &Transposed<T, NX, NU>,
+        dynamics: &D,
         dx: &[[T; NX]; H],
         du: &[[T; NU]; H],
-        e: &[[T; NX]; H],
     ) -> bool {
-        self.p = model.q_terminal;
+        let Some(last) = self.p.last_mut() else {
+            return true;
+        };
+        *last = model.q_terminal;
         if let Some(d) = dx.last() {
-            add_diag(&mut self.p, d);
+            add_diag(last, d);
         }
         for k in (0..H).rev() {
-            // P = P_{k+1}
-            self.pe[k] = if e[k].iter().all(|v| *v == T::ZERO) {
-                [T::ZERO; NX]
-            } else {
-                mul_rows(&self.p, &e[k])
-            };
-            // PB (rows of P times B)
-            let mut pb = [[T::ZERO; NU]; NX];
-            for (pb_row, p_row) in pb.iter_mut().zip(&self.p) {
-                *pb_row = mul_rows(&model.b, p_row);
-            }
-            // Quu = R + D^u + B'PB
-            let mut quu = model.r;
-            for (c, (q_row, bt_row)) in quu.iter_mut().zip(&tr.bt).enumerate() {
-                for (b, pb_row) in bt_row.iter().zip(&pb) {
-                    axpy(q_row, *b, pb_row);
+            let p = &self.p[k];
+            // B'P, then Quu = R + D^u + (B'P)B = L L'
+            let mut bp = dynamics.bt_m(p);
+            let mut quu = dynamics.m_b(&bp);
+            for (c, (q_row, r_row)) in quu.iter_mut().zip(&model.r).enumerate() {
+                for (q, r) in q_row.iter_mut().zip(r_row) {
+                    *q += *r;
                 }
                 q_row[c] += du[k][c];
             }
-            if !cholesky(&mut quu) {
+            let mut inv = [T::ZERO; NU];
+            if !cholesky(&mut quu, &mut inv) {
                 return false;
             }
-            // Qux' = A'PB, then Y' = Qux' L'^{-1} (each row solves L y = qux)
-            let mut yt = [[T::ZERO; NU]; NX];
-            at_times(&tr.at, &pb, &mut yt);
-            let mut y = [[T::ZERO; NX]; NU];
-            for (r, yt_row) in yt.iter_mut().enumerate() {
-                forward_sub(&quu, yt_row);
-                for (c, v) in yt_row.iter().enumerate() {
-                    y[c][r] = *v;
+            // Z' = L^{-1} B'P, by rows
+            for i in 0..NU {
+                for j in 0..i {
+                    let (done, rest) = bp.split_at_mut(i);
+                    axpy(&mut rest[0], -quu[i][j], &done[j]);
+                }
+                for v in bp[i].iter_mut() {
+                    *v *= inv[i];
                 }
             }
             self.chol[k] = quu;
-            self.y[k] = y;
+            self.inv_diag[k] = inv;
+            self.zt[k] = bp;
             if k == 0 {
                 break;
             }
-            // P_k = Q + D^x_k + A'PA - Y'Y
-            at_times(&tr.at, &self.p, &mut self.scratch);
-            for (i, row) in self.scratch.iter().enumerate() {
-                for (j, v) in row.iter().enumerate() {
-                    self.scratch_t[j][i] = *v;
+            // P_k = Q + D^x_k + A'(P - Z Z')A
+            let mut pbar = *p;
+            for (i, row) in pbar.iter_mut().enumerate() {
+                for zc in &bp {
+                    axpy(row, -zc[i], zc);
                 }
             }
-            at_times(&tr.at, &self.scratch_t, &mut self.p);
-            for (p_row, q_row) in self.p.iter_mut().zip(&model.q) {
+            let (before, _) = self.p.split_at_mut(k);
+            let next = &mut before[k - 1];
+            dynamics.at_s_a(&pbar, next);
+            for (p_row, q_row) in next.iter_mut().zip(&model.q) {
                 for (p, q) in p_row.iter_mut().zip(q_row) {
                     *p += *q;
                 }
             }
-            add_diag(&mut self.p, &dx[k - 1]);
-            for (p_row, yt_row) in self.p.iter_mut().zip(&yt) {
-                for (v, y_row) in yt_row.iter().zip(&y) {
-                    axpy(p_row, -*v, y_row);
-                }
-            }
+            add_diag(next, &dx[k - 1]);
         }
         true
     }
 
+    /// Forms `P_{k+1} e_k` for the dynamics residuals `e` of the next
+    /// solves (zero blocks skipped).
+    pub fn set_residual(&mut self, e: &[[T; NX]; H]) {
+        for ((pe, p), ek) in self.pe.iter_mut().zip(&self.p).zip(e) {
+            *pe = if ek.iter().all(|v| *v == T::ZERO) {
+                [T::ZERO; NX]
+            } else {
+                mul_rows(p, ek)
+            };
+        }
+    }
+
     /// Solves the factored system for the linear terms `gx`, `gu` and the
-    /// factor's `e`: steps `sx`, `su` and costate steps `sl` (`sl[k]`
-    /// belongs to the dynamics row of stage `k`).
+    /// residuals `e` of the last [`Riccati::set_residual`]: steps `sx`,
+    /// `su` and costate steps `sl` (`sl[k]` belongs to the dynamics row of
+    /// stage `k`).
     #[allow(clippy::too_many_arguments)]
-    pub fn solve(
+    pub fn solve<D: Dynamics<T, NX, NU>>(
         &mut self,
         model: &Model<T, NX, NU>,
-        tr: &Transposed<T, NX, NU>,
+        dynamics: &D,
+        weights: &WeightShape,
         dx: &[[T; NX]; H],
         e: &[[T; NX]; H],
         gx: &[[T; NX]; H],
@@ -266,54 +259,54 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize> Riccati<T, NX, 
             for (ti, pi) in t.iter_mut().zip(&p) {
                 *ti += *pi;
             }
-            let mut w = mul_rows(&model.b, &t);
+            let mut w = dynamics.bt_x(&t);
             for (wi, gi) in w.iter_mut().zip(&gu[k]) {
                 *wi += *gi;
             }
-            forward_sub(&self.chol[k], &mut w);
+            forward_sub(&self.chol[k], &self.inv_diag[k], &mut w);
             self.w[k] = w;
             if k > 0 {
-                let at_t = mul_rows(&model.a, &t);
-                p = gx[k - 1];
-                for (pi, v) in p.iter_mut().zip(&at_t) {
-                    *pi += *v;
+                for (zc, wc) in self.zt[k].iter().zip(&w) {
+                    axpy(&mut t, -*wc, zc);
                 }
-                for (y_row, wc) in self.y[k].iter().zip(&w) {
-                    axpy(&mut p, -*wc, y_row);
+                p = dynamics.at_x(&t);
+                for (pi, g) in p.iter_mut().zip(&gx[k - 1]) {
+                    *pi += *g;
                 }
             }
         }
         let mut prev = [T::ZERO; NX];
         for k in 0..H {
+            let ax = dynamics.a_x(&prev);
             let mut v = self.w[k];
-            for (vi, y_row) in v.iter_mut().zip(&self.y[k]) {
-                *vi += dot(y_row, &prev);
+            for (vi, zc) in v.iter_mut().zip(&self.zt[k]) {
+                *vi += dot(zc, &ax);
             }
-            backward_sub(&self.chol[k], &mut v);
+            backward_sub(&self.chol[k], &self.inv_diag[k], &mut v);
             for vi in v.iter_mut() {
                 *vi = -*vi;
             }
             su[k] = v;
-            let mut next = mul_rows(&tr.at, &prev);
-            let bv = mul_rows(&tr.bt, &v);
-            for (ni, b) in next.iter_mut().zip(&bv) {
-                *ni += *b;
-            }
-            for (ni, ei) in next.iter_mut().zip(&e[k]) {
-                *ni += *ei;
+            let bv = dynamics.b_u(&v);
+            let mut next = ax;
+            for ((ni, b), ei) in next.iter_mut().zip(&bv).zip(&e[k]) {
+                *ni += *b + *ei;
             }
             sx[k] = next;
             prev = next;
         }
         let mut after = [T::ZERO; NX];
         for k in (0..H).rev() {
-            let mut l = tr.q_times(model, k + 1 == H, &sx[k]);
-            for (((li, di), xi), gi) in l.iter_mut().zip(&dx[k]).zip(&sx[k]).zip(&gx[k]) {
-                *li += *di * *xi + *gi;
-            }
-            let at_after = mul_rows(&model.a, &after);
-            for (li, v) in l.iter_mut().zip(&at_after) {
-                *li += *v;
+            let mut l = weights.q_times(model, k + 1 == H, &sx[k]);
+            let at_after = dynamics.at_x(&after);
+            for ((((li, di), xi), gi), v) in l
+                .iter_mut()
+                .zip(&dx[k])
+                .zip(&sx[k])
+                .zip(&gx[k])
+                .zip(&at_after)
+            {
+                *li += *di * *xi + *gi + *v;
             }
             sl[k] = l;
             after = l;

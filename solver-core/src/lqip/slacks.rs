@@ -119,6 +119,28 @@ impl<T: Float, const N: usize, const H: usize> Slacks<T, N, H> {
         }
     }
 
+    /// Start from the multipliers of the last solution shifted one stage
+    /// and the slacks `h - Gv` of the shifted primal `v`, both raised to at
+    /// least `floor` on the present bounds.
+    pub fn shift_start(&mut self, v: &[[T; N]; H], floor: T) {
+        super::solver::shift_stages(&mut self.zu);
+        super::solver::shift_stages(&mut self.zl);
+        for k in 0..H {
+            for i in 0..N {
+                let s = (self.ub[i] - v[k][i]).max(floor);
+                self.su[k][i] = self.mu[i] * (s - T::ONE) + T::ONE;
+                self.zu[k][i] = self.mu[i] * self.zu[k][i].max(floor);
+                let s = (v[k][i] - self.lb[i]).max(floor);
+                self.sl[k][i] = self.ml[i] * (s - T::ONE) + T::ONE;
+                self.zl[k][i] = self.ml[i] * self.zl[k][i].max(floor);
+                self.dsu[k][i] = T::ZERO;
+                self.dsl[k][i] = T::ZERO;
+                self.dzu[k][i] = T::ZERO;
+                self.dzl[k][i] = T::ZERO;
+            }
+        }
+    }
+
     /// Residuals of the bound rows at `v` (their infinity norm is
     /// returned); adds `z_u - z_l` to `rd`.
     pub fn residuals(&mut self, v: &[[T; N]; H], rd: &mut [[T; N]; H]) -> T {

@@ -1,17 +1,27 @@
 //! The interior-point loop.
 
-use super::riccati::{Riccati, Transposed};
+use super::dynamics::{Dense, Dynamics};
+use super::riccati::{Riccati, WeightShape};
 use super::slacks::{Slacks, shift};
 use super::{Info, Lanes, Model, Settings, Status, mul_rows, norm_inf, norm_inf_vec};
 use crate::float::Float;
 
 /// The solver of one model with `H` stages (`H = N - 1` inputs), holding
 /// the runtime data, the iterate and all workspace in fixed-size arrays
-/// (usable in a `static`; about `(40 NX + 12 NU + NU NX + NU^2) H + 3 NX^2`
-/// scalars).
+/// (usable in a `static`; about `(2 NX^2 + 46 NX + 14 NU + 2 NU NX + 2 NU^2) H`
+/// scalars). `D` forms the products with `A` and `B` ([`Dense`] from the
+/// model's arrays, or a generated implementation for a fixed model).
 #[derive(Clone, Debug)]
-pub struct Solver<T, const NX: usize, const NU: usize, const H: usize> {
+pub struct Solver<T, const NX: usize, const NU: usize, const H: usize, D = Dense<T, NX, NU>> {
     model: Model<T, NX, NU>,
+    dynamics: D,
+    weights: WeightShape,
+    /// The factor of the initial point's system (it depends on the model
+    /// only), valid while `start_factored`.
+    start: Riccati<T, NX, NU, H>,
+    start_factored: bool,
+    /// The iterate is the solution of the last solve (it ended `Solved`).
+    has_solution: bool,
     settings: Settings<T>,
     x0: [T; NX],
     /// `A x_0`, fixed during a solve.
@@ -24,7 +34,6 @@ pub struct Solver<T, const NX: usize, const NU: usize, const H: usize> {
     lam: [[T; NX]; H],
     xs: Slacks<T, NX, H>,
     us: Slacks<T, NU, H>,
-    tr: Transposed<T, NX, NU>,
     kkt: Riccati<T, NX, NU, H>,
     e: [[T; NX]; H],
     rdx: [[T; NX]; H],
@@ -54,10 +63,29 @@ struct Residuals<T> {
 
 impl<T: Float, const NX: usize, const NU: usize, const H: usize> Solver<T, NX, NU, H> {
     /// A solver for `model` with zero runtime data (`x_0 = 0`, `q_k = 0`,
-    /// `r_k = 0`, `c_k = 0`).
+    /// `r_k = 0`, `c_k = 0`) and the dense products ([`Dense`]).
     pub const fn new(model: Model<T, NX, NU>, settings: Settings<T>) -> Self {
+        Self::with_dynamics(model, settings, Dense::ZERO)
+    }
+}
+
+impl<T: Float, const NX: usize, const NU: usize, const H: usize, D: Dynamics<T, NX, NU>>
+    Solver<T, NX, NU, H, D>
+{
+    /// A solver for `model` whose products with `A` and `B` are formed by
+    /// `dynamics`, with zero runtime data.
+    pub const fn with_dynamics(
+        model: Model<T, NX, NU>,
+        settings: Settings<T>,
+        dynamics: D,
+    ) -> Self {
         Solver {
             model,
+            dynamics,
+            weights: WeightShape::DENSE,
+            start: Riccati::ZERO,
+            start_factored: false,
+            has_solution: false,
             settings,
             x0: [T::ZERO; NX],
             ax0: [T::ZERO; NX],
@@ -69,7 +97,6 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize> Solver<T, NX, N
             lam: [[T::ZERO; NX]; H],
             xs: Slacks::ZERO,
             us: Slacks::ZERO,
-            tr: Transposed::ZERO,
             kkt: Riccati::ZERO,
             e: [[T::ZERO; NX]; H],
             rdx: [[T::ZERO; NX]; H],
@@ -86,6 +113,8 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize> Solver<T, NX, N
 
     /// The model (dynamics, weights, bounds), replaceable between solves.
     pub fn model_mut(&mut self) -> &mut Model<T, NX, NU> {
+        self.start_factored = false;
+        self.has_solution = false;
         &mut self.model
     }
 
@@ -191,6 +220,7 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize> Solver<T, NX, N
                 s.tol_gap_rel,
                 s.tol_infeas,
                 s.min_step,
+                s.warm_start_floor,
             ]
             .iter()
             .all(|t| t.is_finite() && !(*t < T::ZERO))
@@ -212,13 +242,41 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize> Solver<T, NX, N
     /// certificate: `b'nu + h'z < 0` and `|A'nu + G'z| <= tol_infeas
     /// |b'nu + h'z|`.
     pub fn solve(&mut self) -> Info<T> {
+        self.solve_from(false)
+    }
+
+    /// As [`Solver::solve`], starting from the last solution shifted one
+    /// stage (stage `k + 1` becomes stage `k`, the last stage is kept): the
+    /// start of a receding-horizon step whose `x_0` is the last `x_1`. The
+    /// slacks are recomputed from the shifted primal point, then slacks
+    /// and multipliers of the present bounds are raised to at least
+    /// [`Settings::warm_start_floor`]. Without a last solution that ended
+    /// [`Status::Solved`] (or after [`Solver::model_mut`]) this is
+    /// [`Solver::solve`].
+    pub fn solve_shifted(&mut self) -> Info<T> {
+        self.solve_from(self.has_solution)
+    }
+
+    fn solve_from(&mut self, shifted: bool) -> Info<T> {
+        let info = self.run(shifted);
+        self.has_solution = info.status == Status::Solved;
+        info
+    }
+
+    fn run(&mut self, shifted: bool) -> Info<T> {
         if !self.data_is_valid() {
             self.x = [[T::ZERO; NX]; H];
             self.u = [[T::ZERO; NU]; H];
             self.lam = [[T::ZERO; NX]; H];
             return Info::invalid();
         }
-        self.tr.set(&self.model);
+        if !self.dynamics.prepare(&self.model) {
+            self.x = [[T::ZERO; NX]; H];
+            self.u = [[T::ZERO; NU]; H];
+            self.lam = [[T::ZERO; NX]; H];
+            return Info::invalid();
+        }
+        self.weights = WeightShape::of(&self.model);
         self.xs.set_bounds(&self.model.x_bounds);
         self.us.set_bounds(&self.model.u_bounds);
         let m = H * (self.model.x_bounds.count() + self.model.u_bounds.count());
@@ -230,7 +288,10 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize> Solver<T, NX, N
             res_dual: T::ZERO,
             gap: T::ZERO,
         };
-        if !self.initialize() {
+        self.ax0 = self.dynamics.a_x(&self.x0);
+        if shifted {
+            self.shift_start();
+        } else if !self.initialize() {
             info.status = Status::NumericalError;
             return info;
         }
@@ -291,11 +352,12 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize> Solver<T, NX, N
             self.us.diagonal(&mut self.du);
             if !self
                 .kkt
-                .factor(&self.model, &self.tr, &self.dx, &self.du, &self.e)
+                .factor(&self.model, &self.dynamics, &self.dx, &self.du)
             {
                 info.status = Status::NumericalError;
                 return info;
             }
+            self.kkt.set_residual(&self.e);
             // predictor
             self.newton_step(T::ZERO, false);
             let a_aff = self.max_step(T::ONE);
@@ -309,6 +371,8 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize> Solver<T, NX, N
             };
             // corrector
             self.newton_step(sigma * mu, true);
+            // the fraction to the boundary approaches 1 as mu -> 0
+            let f = f.max(T::ONE - mu);
             let alpha = (f * self.max_step(T::ONE / f)).min(T::ONE);
             if !(alpha >= st.min_step) {
                 info.status = Status::NumericalError;
@@ -353,22 +417,26 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize> Solver<T, NX, N
                 self.gu[k][i] = g;
             }
         }
-        self.ax0 = mul_rows(&self.tr.at, &self.x0);
         self.e = self.c;
         if let Some(e0) = self.e.first_mut() {
             for (e, v) in e0.iter_mut().zip(&self.ax0) {
                 *e += *v;
             }
         }
-        if !self
-            .kkt
-            .factor(&self.model, &self.tr, &self.dx, &self.du, &self.e)
-        {
-            return false;
+        if !self.start_factored {
+            if !self
+                .start
+                .factor(&self.model, &self.dynamics, &self.dx, &self.du)
+            {
+                return false;
+            }
+            self.start_factored = true;
         }
-        self.kkt.solve(
+        self.start.set_residual(&self.e);
+        self.start.solve(
             &self.model,
-            &self.tr,
+            &self.dynamics,
+            &self.weights,
             &self.dx,
             &self.e,
             &self.gx,
@@ -386,6 +454,16 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize> Solver<T, NX, N
         true
     }
 
+    /// The shifted start of [`Solver::solve_shifted`].
+    fn shift_start(&mut self) {
+        shift_stages(&mut self.x);
+        shift_stages(&mut self.u);
+        shift_stages(&mut self.lam);
+        let floor = self.settings.warm_start_floor;
+        self.xs.shift_start(&self.x, floor);
+        self.us.shift_start(&self.u, floor);
+    }
+
     /// Dynamics residuals `e`, dual residuals `rdx`, `rdu`, the bound
     /// residuals (inside the slacks) and their norms; `data_norm` is
     /// `max(1, |b|, |bounds|)` and `q_norm` is `|q|`, both fixed during a
@@ -396,8 +474,8 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize> Solver<T, NX, N
         let mut b_nu = Lanes::<T, NX>::new();
         let mut prev = self.x0;
         for k in 0..H {
-            let mut e = mul_rows(&self.tr.at, &prev);
-            let bu = mul_rows(&self.tr.bt, &self.u[k]);
+            let mut e = self.dynamics.a_x(&prev);
+            let bu = self.dynamics.b_u(&self.u[k]);
             for (((ei, v), ci), xi) in e.iter_mut().zip(&bu).zip(&self.c[k]).zip(&self.x[k]) {
                 *ei += *v + *ci - *xi;
             }
@@ -413,13 +491,13 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize> Solver<T, NX, N
         for k in 0..H {
             let mut r = [T::ZERO; NX];
             if let Some(next) = self.lam.get(k + 1) {
-                r = mul_rows(&model.a, next);
+                r = self.dynamics.at_x(next);
             }
             for (ri, li) in r.iter_mut().zip(&self.lam[k]) {
                 *ri -= *li;
             }
             self.rdx[k] = r;
-            self.rdu[k] = mul_rows(&model.b, &self.lam[k]);
+            self.rdu[k] = self.dynamics.bt_x(&self.lam[k]);
         }
         let bound_x = self.xs.residuals(&self.x, &mut self.rdx);
         let bound_u = self.us.residuals(&self.u, &mut self.rdu);
@@ -431,7 +509,7 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize> Solver<T, NX, N
         let mut obj_u = Lanes::<T, NU>::new();
         let half = T::ONE / (T::ONE + T::ONE);
         for k in 0..H {
-            let qx = self.tr.q_times(model, k + 1 == H, &self.x[k]);
+            let qx = self.weights.q_times(model, k + 1 == H, &self.x[k]);
             px_x.max_abs(&qx);
             for ((r, a), b) in self.rdx[k].iter_mut().zip(&qx).zip(&self.q_lin[k]) {
                 *r += *a + *b;
@@ -471,7 +549,8 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize> Solver<T, NX, N
             .linear_term(&self.rdu, sigma_mu, corrector, &mut self.gu);
         self.kkt.solve(
             &self.model,
-            &self.tr,
+            &self.dynamics,
+            &self.weights,
             &self.dx,
             &self.e,
             &self.gx,
@@ -512,4 +591,11 @@ fn bound_values_norm<T: Float, const N: usize>(b: &super::Bounds<T, N>) -> T {
         .chain(&b.upper)
         .flatten()
         .fold(T::ZERO, |n, v| n.max(v.abs()))
+}
+
+/// Moves stage `k + 1` to stage `k`; the last stage is kept.
+pub(crate) fn shift_stages<T: Copy, const N: usize, const H: usize>(v: &mut [[T; N]; H]) {
+    if H > 1 {
+        v.copy_within(1.., 0);
+    }
 }
