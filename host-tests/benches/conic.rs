@@ -12,6 +12,12 @@
 //! median solve time of each and the ratio ours / Clarabel.
 //!
 //! Run with `cargo bench -p host-tests --bench conic`.
+//!
+//! `-- --callgrind NAME ours|clarabel` builds the named instance's solver
+//! and runs one solve in a function of its own (`counted_solve_ours` or
+//! `counted_solve_clarabel`), so that
+//! `valgrind --tool=callgrind --collect-atstart=no --toggle-collect='*counted_solve*'`
+//! counts the instructions of that solve alone.
 
 use std::time::{Duration, Instant};
 
@@ -72,7 +78,56 @@ fn time_clarabel(problem: &SocpProblem, settings: &Settings<f64>) -> Duration {
     elapsed
 }
 
+#[inline(never)]
+fn counted_solve_ours(solver: &mut HostSolver) -> solver_core::conic::Info<f64> {
+    solver.solve()
+}
+
+#[inline(never)]
+fn counted_solve_clarabel(
+    solver: &mut clarabel::solver::DefaultSolver<f64>,
+) -> clarabel::solver::SolverStatus {
+    clarabel::solver::IPSolver::solve(solver);
+    solver.solution.status
+}
+
+/// One solve of one instance by one solver, for instruction counting.
+fn callgrind(name: &str, which: &str) {
+    let settings = Settings::<f64>::default();
+    let Some((_, problem)) = families::all().into_iter().find(|(n, _)| n == name) else {
+        eprintln!("no instance named {name}");
+        std::process::exit(2);
+    };
+    match which {
+        "ours" => {
+            let mut solver = HostSolver::new(problem).expect("family instances are valid");
+            solver.settings = settings;
+            let info = counted_solve_ours(&mut solver);
+            println!(
+                "{name} ours: {:?}, {} iterations, objective {:.12e}",
+                info.status, info.iterations, info.objective
+            );
+        }
+        _ => {
+            let mut solver =
+                clarabel_ref::setup(&problem, &settings).expect("Clarabel accepts the instance");
+            let status = counted_solve_clarabel(&mut solver);
+            println!(
+                "{name} clarabel: {status:?}, {} iterations, objective {:.12e}",
+                solver.info.iterations, solver.solution.obj_val
+            );
+        }
+    }
+}
+
 fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    if let Some(at) = args.iter().position(|a| a == "--callgrind") {
+        let name = args.get(at + 1).map_or("mpc_m", String::as_str);
+        let which = args.get(at + 2).map_or("ours", String::as_str);
+        callgrind(name, which);
+        return;
+    }
     let mut criterion = Criterion::default()
         .sample_size(10)
         .warm_up_time(Duration::from_millis(300))

@@ -247,7 +247,10 @@ impl<'a> Cones<'a> {
         let mut alpha = alpha_max;
         for (xi, di) in x.iter().zip(dx).take(self.l) {
             if *di < F::ZERO {
-                alpha = alpha.min(-*xi / *di);
+                // `alpha.min(r)` up to ties (`r` on a NaN, as there), as
+                // one compare and select
+                let r = -*xi / *di;
+                alpha = if alpha < r { alpha } else { r };
             }
         }
         self.for_each_soc(|_, off, q| {

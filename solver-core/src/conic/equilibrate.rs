@@ -6,6 +6,7 @@
 //! cone `E` is constant, so the cone is preserved.
 
 use super::cones::Cones;
+use super::linalg::larger;
 use super::pattern::CscRef;
 use crate::float::Float;
 
@@ -67,29 +68,29 @@ fn column_norms<F: Float>(
         for_each_entry(p, |t, r, j| {
             let v = sc.p.get(t).copied().unwrap_or(F::ZERO).abs();
             if let Some(x) = dwork.get_mut(j) {
-                *x = x.max(v);
+                *x = larger(*x, v);
             }
             if let Some(x) = dwork.get_mut(r) {
-                *x = x.max(v);
+                *x = larger(*x, v);
             }
         });
     }
     for_each_entry(&st.a, |t, r, j| {
         let v = sc.a.get(t).copied().unwrap_or(F::ZERO).abs();
         if let Some(x) = dwork.get_mut(j) {
-            *x = x.max(v);
+            *x = larger(*x, v);
         }
         if let Some(x) = ework.get_mut(r) {
-            *x = x.max(v);
+            *x = larger(*x, v);
         }
     });
     for_each_entry(&st.g, |t, r, j| {
         let v = sc.g.get(t).copied().unwrap_or(F::ZERO).abs();
         if let Some(x) = dwork.get_mut(j) {
-            *x = x.max(v);
+            *x = larger(*x, v);
         }
         if let Some(x) = ework.get_mut(p_rows + r) {
-            *x = x.max(v);
+            *x = larger(*x, v);
         }
     });
 }
@@ -105,10 +106,10 @@ fn mean_col_norm_p<F: Float>(st: &Structure<'_, F>, sc: &Scaled<'_, F>, dwork: &
     for_each_entry(p, |t, r, j| {
         let v = sc.p.get(t).copied().unwrap_or(F::ZERO).abs();
         if let Some(x) = dwork.get_mut(j) {
-            *x = x.max(v);
+            *x = larger(*x, v);
         }
         if let Some(x) = dwork.get_mut(r) {
-            *x = x.max(v);
+            *x = larger(*x, v);
         }
     });
     let mut sum = F::ZERO;

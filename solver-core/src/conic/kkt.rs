@@ -3,7 +3,7 @@
 
 use super::cones::{Cones, HessEntry};
 use super::ldl;
-use super::linalg::{copy, norm_inf};
+use super::linalg::{copy, larger, norm_inf};
 use super::pattern::KktPattern;
 use crate::float::Float;
 
@@ -261,7 +261,9 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
     }
 
     /// `res = b - K_true x` in permuted ordering. Every column of the upper
-    /// triangle ends with its diagonal, whose true value is in `diag_true`.
+    /// triangle ends with its diagonal, whose true value is in `diag_true`;
+    /// column `j` only touches rows `r < j`, so `res[j]` is set from `b[j]`
+    /// when column `j` is reached and later columns subtract from it.
     fn residual(
         pat: &KktPattern<'_>,
         kval: &[F],
@@ -270,7 +272,6 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
         b: &[F],
         res: &mut [F],
     ) {
-        copy(b, res);
         for (j, w) in pat.kkt_colptr.windows(2).enumerate() {
             let xj = x.get(j).copied().unwrap_or(F::ZERO);
             let off = w[1].saturating_sub(1).max(w[0]);
@@ -286,12 +287,13 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
                 acc += *v * x.get(*r).copied().unwrap_or(F::ZERO);
             }
             if let Some(rj) = res.get_mut(j) {
-                *rj -= acc;
+                *rj = b.get(j).copied().unwrap_or(F::ZERO) - acc;
             }
         }
     }
 
-    /// `res = b - K_true x` for two interleaved vectors (permuted ordering).
+    /// `res = b - K_true x` for two interleaved vectors (permuted ordering),
+    /// in one sweep as [`Kkt::residual`].
     fn residual_pair(
         pat: &KktPattern<'_>,
         kval: &[F],
@@ -300,7 +302,6 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
         b: &[F],
         res: &mut [F],
     ) {
-        copy(b, res);
         for (j, w) in pat.kkt_colptr.windows(2).enumerate() {
             let (xa, xb) = match x.get(2 * j..2 * j + 2) {
                 Some(p) => (p[0], p[1]),
@@ -325,9 +326,9 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
                     acc_b += *v * p[1];
                 }
             }
-            if let Some(p) = res.get_mut(2 * j..2 * j + 2) {
-                p[0] -= acc_a;
-                p[1] -= acc_b;
+            if let (Some(p), Some(q)) = (res.get_mut(2 * j..2 * j + 2), b.get(2 * j..2 * j + 2)) {
+                p[0] = q[0] - acc_a;
+                p[1] = q[1] - acc_b;
             }
         }
     }
@@ -344,22 +345,33 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
         refine: &Refine<F>,
     ) {
         let pat = self.pat;
-        for (b, &i) in self.bperm.chunks_exact_mut(2).zip(pat.perm) {
+        for ((b, x), &i) in self
+            .bperm
+            .chunks_exact_mut(2)
+            .zip(self.xperm.chunks_exact_mut(2))
+            .zip(pat.perm)
+        {
             b[0] = rhs1.get(i).copied().unwrap_or(F::ZERO);
             b[1] = rhs2.get(i).copied().unwrap_or(F::ZERO);
+            x[0] = b[0];
+            x[1] = b[1];
         }
-        self.reduce_rhs(rhs1, 2, 0);
-        self.reduce_rhs(rhs2, 2, 1);
-        for (x, b) in self.xperm.iter_mut().zip(self.bperm.iter()) {
-            *x = *b;
+        if !pat.bound_row.is_empty() {
+            self.reduce_rhs(rhs1, 2, 0);
+            self.reduce_rhs(rhs2, 2, 1);
+            copy(self.bperm, self.xperm);
         }
         ldl::solve_pair_in_place(pat, self.lx, self.dinv, self.xperm);
+        // the accepted solutions and the candidates trade buffers when both
+        // candidates are taken
+        let mut xcur = &mut *self.xperm;
+        let mut xcand = &mut *self.corr;
         if refine.enable {
             let norms = |v: &[F]| {
                 let mut n = [F::ZERO; 2];
                 for p in v.chunks_exact(2) {
-                    n[0] = n[0].max(p[0].abs());
-                    n[1] = n[1].max(p[1].abs());
+                    n[0] = larger(n[0], p[0].abs());
+                    n[1] = larger(n[1], p[1].abs());
                 }
                 n
             };
@@ -368,64 +380,51 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
                 refine.abstol + refine.reltol * nb[0],
                 refine.abstol + refine.reltol * nb[1],
             ];
-            Self::residual_pair(
-                pat,
-                self.kval,
-                self.diag_true,
-                self.xperm,
-                self.bperm,
-                self.res,
-            );
+            Self::residual_pair(pat, self.kval, self.diag_true, xcur, self.bperm, self.res);
             let mut ne = norms(self.res);
             let mut active = [ne[0] > tol[0], ne[1] > tol[1]];
             for _ in 0..refine.max_iter {
                 if !active[0] && !active[1] {
                     break;
                 }
-                for (c, r) in self.corr.iter_mut().zip(self.res.iter()) {
-                    *c = *r;
+                // corrections in place of the residuals, candidates x + dx
+                ldl::solve_pair_in_place(pat, self.lx, self.dinv, self.res);
+                for ((c, x), d) in xcand.iter_mut().zip(xcur.iter()).zip(self.res.iter()) {
+                    *c = *x + *d;
                 }
-                ldl::solve_pair_in_place(pat, self.lx, self.dinv, self.corr);
-                for (c, x) in self.corr.iter_mut().zip(self.xperm.iter()) {
-                    *c += *x;
-                }
-                Self::residual_pair(
-                    pat,
-                    self.kval,
-                    self.diag_true,
-                    self.corr,
-                    self.bperm,
-                    self.res,
-                );
+                Self::residual_pair(pat, self.kval, self.diag_true, xcand, self.bperm, self.res);
                 let new = norms(self.res);
+                let mut accept = [false; 2];
                 for col in 0..2 {
                     if !active[col] {
                         continue;
                     }
                     let ratio = ne[col] / new[col];
-                    let accept = if ratio >= refine.stop_ratio {
+                    accept[col] = if ratio >= refine.stop_ratio {
                         true
                     } else {
                         active[col] = false;
                         ratio > F::ONE
                     };
-                    if accept {
-                        for (x, c) in self
-                            .xperm
-                            .chunks_exact_mut(2)
-                            .zip(self.corr.chunks_exact(2))
-                        {
-                            x[col] = c[col];
-                        }
+                    if accept[col] {
                         ne[col] = new[col];
                         if !(ne[col] > tol[col]) {
                             active[col] = false;
                         }
                     }
                 }
+                if accept[0] && accept[1] {
+                    core::mem::swap(&mut xcur, &mut xcand);
+                } else {
+                    for col in (0..2).filter(|&c| accept[c]) {
+                        for (x, c) in xcur.chunks_exact_mut(2).zip(xcand.chunks_exact(2)) {
+                            x[col] = c[col];
+                        }
+                    }
+                }
             }
         }
-        for (x, &i) in self.xperm.chunks_exact(2).zip(pat.perm) {
+        for (x, &i) in xcur.chunks_exact(2).zip(pat.perm) {
             if let Some(s) = sol1.get_mut(i) {
                 *s = x[0];
             }
@@ -442,10 +441,19 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
     pub fn solve(&mut self, rhs: &[F], sol: &mut [F], refine: &Refine<F>) {
         let pat = self.pat;
         let nk = pat.dims.kkt_dim();
-        for (b, &i) in self.bperm.iter_mut().zip(pat.perm) {
+        for ((b, x), &i) in self
+            .bperm
+            .iter_mut()
+            .zip(self.xperm.iter_mut())
+            .zip(pat.perm)
+        {
             *b = rhs.get(i).copied().unwrap_or(F::ZERO);
+            *x = *b;
         }
-        self.reduce_rhs(rhs, 1, 0);
+        if !pat.bound_row.is_empty() {
+            self.reduce_rhs(rhs, 1, 0);
+            copy(self.bperm, self.xperm);
+        }
         let (Some(bperm), Some(xperm), Some(res), Some(corr)) = (
             self.bperm.get_mut(..nk),
             self.xperm.get_mut(..nk),
@@ -454,36 +462,38 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
         ) else {
             return;
         };
-        copy(bperm, xperm);
         ldl::solve_in_place(pat, self.lx, self.dinv, xperm);
+        // the accepted solution and the candidate trade buffers, no copies
+        let mut xcur = xperm;
+        let mut xcand = corr;
         if refine.enable {
             let normb = norm_inf(bperm);
             let tol = refine.abstol + refine.reltol * normb;
-            Self::residual(pat, self.kval, self.diag_true, xperm, bperm, res);
+            Self::residual(pat, self.kval, self.diag_true, xcur, bperm, res);
             let mut norme = norm_inf(res);
             for _ in 0..refine.max_iter {
                 if !(norme > tol) {
                     break;
                 }
                 let last = norme;
-                copy(res, corr);
-                ldl::solve_in_place(pat, self.lx, self.dinv, corr);
-                // candidate x + dx, its residual into res
-                for (c, x) in corr.iter_mut().zip(xperm.iter()) {
-                    *c += *x;
+                // correction in place of the residual, candidate x + dx
+                ldl::solve_in_place(pat, self.lx, self.dinv, res);
+                for ((c, x), d) in xcand.iter_mut().zip(xcur.iter()).zip(res.iter()) {
+                    *c = *x + *d;
                 }
-                Self::residual(pat, self.kval, self.diag_true, corr, bperm, res);
+                Self::residual(pat, self.kval, self.diag_true, xcand, bperm, res);
                 norme = norm_inf(res);
                 let ratio = last / norme;
                 if !(ratio >= refine.stop_ratio) {
                     if ratio > F::ONE {
-                        copy(corr, xperm);
+                        core::mem::swap(&mut xcur, &mut xcand);
                     }
                     break;
                 }
-                copy(corr, xperm);
+                core::mem::swap(&mut xcur, &mut xcand);
             }
         }
+        let xperm = xcur;
         for (x, &i) in xperm.iter().zip(pat.perm) {
             if let Some(s) = sol.get_mut(i) {
                 *s = *x;

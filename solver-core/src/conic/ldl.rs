@@ -92,15 +92,15 @@ pub(crate) fn factor<F: Float>(
 /// Solves `L D L' x = b` in place (permuted ordering).
 pub(crate) fn solve_in_place<F: Float>(pat: &KktPattern<'_>, lx: &[F], dinv: &[F], x: &mut [F]) {
     let nk = pat.dims.kkt_dim();
-    for j in 0..nk {
-        let (Some(&c0), Some(&c1)) = (pat.l_colptr.get(j), pat.l_colptr.get(j + 1)) else {
-            return;
-        };
+    let (Some(colptr), Some(x)) = (pat.l_colptr.get(..=nk), x.get_mut(..nk)) else {
+        return;
+    };
+    for (j, w) in colptr.windows(2).enumerate() {
         let xj = x.get(j).copied().unwrap_or(F::ZERO);
         if xj == F::ZERO {
             continue;
         }
-        let (Some(rows), Some(vals)) = (pat.l_rowval.get(c0..c1), lx.get(c0..c1)) else {
+        let (Some(rows), Some(vals)) = (pat.l_rowval.get(w[0]..w[1]), lx.get(w[0]..w[1])) else {
             return;
         };
         for (r, l) in rows.iter().zip(vals) {
@@ -109,17 +109,13 @@ pub(crate) fn solve_in_place<F: Float>(pat: &KktPattern<'_>, lx: &[F], dinv: &[F
             }
         }
     }
-    for (xi, di) in x.iter_mut().zip(dinv) {
-        *xi *= *di;
-    }
-    for j in (0..nk).rev() {
-        let (Some(&c0), Some(&c1)) = (pat.l_colptr.get(j), pat.l_colptr.get(j + 1)) else {
+    // diagonal and backward substitution in one sweep
+    for (j, w) in colptr.windows(2).enumerate().rev() {
+        let (Some(rows), Some(vals)) = (pat.l_rowval.get(w[0]..w[1]), lx.get(w[0]..w[1])) else {
             return;
         };
-        let (Some(rows), Some(vals)) = (pat.l_rowval.get(c0..c1), lx.get(c0..c1)) else {
-            return;
-        };
-        let mut acc = x.get(j).copied().unwrap_or(F::ZERO);
+        let mut acc =
+            x.get(j).copied().unwrap_or(F::ZERO) * dinv.get(j).copied().unwrap_or(F::ZERO);
         for (r, l) in rows.iter().zip(vals) {
             acc -= *l * x.get(*r).copied().unwrap_or(F::ZERO);
         }
@@ -163,19 +159,13 @@ pub(crate) fn solve_pair_in_place<F: Float>(
             }
         }
     }
-    for (p, d) in xx.chunks_exact_mut(2).zip(dinv) {
-        p[0] *= *d;
-        p[1] *= *d;
-    }
-    for j in (0..nk).rev() {
-        let (Some(&c0), Some(&c1)) = (colptr.get(j), colptr.get(j + 1)) else {
+    for (j, w) in colptr.windows(2).enumerate().rev() {
+        let (Some(rows), Some(vals)) = (pat.l_rowval.get(w[0]..w[1]), lx.get(w[0]..w[1])) else {
             return;
         };
-        let (Some(rows), Some(vals)) = (pat.l_rowval.get(c0..c1), lx.get(c0..c1)) else {
-            return;
-        };
+        let d = dinv.get(j).copied().unwrap_or(F::ZERO);
         let (mut a, mut b) = match xx.get(2 * j..2 * j + 2) {
-            Some(p) => (p[0], p[1]),
+            Some(p) => (p[0] * d, p[1] * d),
             None => return,
         };
         for (r, l) in rows.iter().zip(vals) {

@@ -17,10 +17,17 @@ pub(crate) fn dot<F: Float>(x: &[F], y: &[F]) -> F {
     acc
 }
 
+/// `Float::max` up to ties (`a` on a NaN, as there): one compare and
+/// select, which maps to a single max instruction instead of a branch.
+#[inline(always)]
+pub(crate) fn larger<F: Float>(m: F, a: F) -> F {
+    if m > a { m } else { a }
+}
+
 /// `||x||_inf`.
 #[inline]
 pub(crate) fn norm_inf<F: Float>(x: &[F]) -> F {
-    x.iter().fold(F::ZERO, |m, v| m.max(v.abs()))
+    x.iter().fold(F::ZERO, |m, v| larger(m, v.abs()))
 }
 
 /// `||diag(d) x||_inf`.
@@ -28,7 +35,7 @@ pub(crate) fn norm_inf<F: Float>(x: &[F]) -> F {
 pub(crate) fn norm_inf_scaled<F: Float>(x: &[F], d: &[F]) -> F {
     x.iter()
         .zip(d)
-        .fold(F::ZERO, |m, (v, s)| m.max((*v * *s).abs()))
+        .fold(F::ZERO, |m, (v, s)| larger(m, (*v * *s).abs()))
 }
 
 /// `||x / d||_inf` elementwise.
@@ -36,7 +43,7 @@ pub(crate) fn norm_inf_scaled<F: Float>(x: &[F], d: &[F]) -> F {
 pub(crate) fn norm_inf_unscaled<F: Float>(x: &[F], d: &[F]) -> F {
     x.iter()
         .zip(d)
-        .fold(F::ZERO, |m, (v, s)| m.max((*v / *s).abs()))
+        .fold(F::ZERO, |m, (v, s)| larger(m, (*v / *s).abs()))
 }
 
 /// `y = a x + y`.
