@@ -154,6 +154,10 @@ impl<S: StepSolver> StepSolver for Checked<S> {
     fn solution(&self) -> &[f64] {
         self.ours.solution()
     }
+
+    fn restart(&mut self) {
+        self.ours.restart();
+    }
 }
 
 /// Ideal closed-loop position RMS of `linear_mpc.md` (exact canonical MPC).

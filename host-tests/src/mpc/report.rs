@@ -117,6 +117,7 @@ pub fn demo(runs: usize, quiet: bool) -> (Value, bool) {
     let cold = step.step(&HOVER_X0, &refs);
     let mut cold_times = Vec::with_capacity(runs.max(1));
     for _ in 0..runs.max(1) {
+        step.restart();
         let t = std::time::Instant::now();
         let _ = step.step(&HOVER_X0, &refs);
         cold_times.push(t.elapsed());

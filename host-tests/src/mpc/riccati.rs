@@ -65,6 +65,8 @@ pub struct RiccatiStep<const H: usize> {
     solver: Box<Solver<f64, NX, NU, H>>,
     z: Vec<f64>,
     shifted: bool,
+    /// The next step starts cold (a new closed loop).
+    fresh: bool,
 }
 
 impl<const H: usize> RiccatiStep<H> {
@@ -79,6 +81,7 @@ impl<const H: usize> RiccatiStep<H> {
             solver: Box::new(Solver::new(model(), settings)),
             z: vec![0.0; (NX + NU) * H],
             shifted: true,
+            fresh: true,
         }
     }
 
@@ -144,11 +147,12 @@ impl<const H: usize> StepSolver for RiccatiStep<H> {
 
     fn step(&mut self, x0: &[f64; NX], refs: &[[f64; NX]]) -> StepOutcome {
         set_step_data(&mut self.solver, x0, refs);
-        let info = if self.shifted {
+        let info = if self.shifted && !self.fresh {
             self.solver.solve_shifted()
         } else {
             self.solver.solve()
         };
+        self.fresh = false;
         decision_vector(&self.solver, &mut self.z);
         StepOutcome {
             status: info.status,
@@ -161,6 +165,10 @@ impl<const H: usize> StepSolver for RiccatiStep<H> {
     fn solution(&self) -> &[f64] {
         &self.z
     }
+
+    fn restart(&mut self) {
+        self.fresh = true;
+    }
 }
 
 /// The committed generated crate `linear_mpc_riccati` (N = 20) as a
@@ -170,6 +178,8 @@ pub struct GeneratedRiccatiStep {
     solver: Box<linear_mpc_riccati::Solver>,
     z: Vec<f64>,
     shifted: bool,
+    /// The next step starts cold (a new closed loop).
+    fresh: bool,
 }
 
 /// Horizon of the generated crate `linear_mpc_riccati`.
@@ -189,6 +199,7 @@ impl GeneratedRiccatiStep {
             solver,
             z: Vec::new(),
             shifted: true,
+            fresh: true,
         }
     }
 
@@ -226,11 +237,12 @@ impl StepSolver for GeneratedRiccatiStep {
             *dst = *r;
         }
         self.solver.set_tracking(x0, &reference);
-        let info = if self.shifted {
+        let info = if self.shifted && !self.fresh {
             self.solver.solve_shifted()
         } else {
             self.solver.solve()
         };
+        self.fresh = false;
         decision_vector(&self.solver, &mut self.z);
         StepOutcome {
             status: info.status,
@@ -242,5 +254,9 @@ impl StepSolver for GeneratedRiccatiStep {
 
     fn solution(&self) -> &[f64] {
         &self.z
+    }
+
+    fn restart(&mut self) {
+        self.fresh = true;
     }
 }

@@ -143,6 +143,7 @@ pub fn simulate<S: StepSolver + ?Sized>(
     let mut refs = Vec::with_capacity(horizon);
     let mut sq = 0.0;
     states.push(x);
+    solver.restart();
     for k in 0..steps {
         window(&path, k, horizon, &mut refs);
         let t = Instant::now();

@@ -30,6 +30,9 @@ pub trait StepSolver {
     fn step(&mut self, x0: &[f64; NX], refs: &[[f64; NX]]) -> StepOutcome;
     /// Decision vector of the last step.
     fn solution(&self) -> &[f64];
+    /// A new closed loop begins: the next step must not start from the
+    /// last one's solution.
+    fn restart(&mut self) {}
 }
 
 /// Clarabel (through its Rust crate), set up once; each step updates `q`
