@@ -12062,12 +12062,7 @@ pub fn default_settings() -> scvx::Settings<Real> {
                 None => c,
             };
             match s.subproblem_tolerance {
-                Some(t) => ::solver_core::conic::Settings {
-                    tol_gap_abs: t.max(c.tol_gap_abs),
-                    tol_gap_rel: t.max(c.tol_gap_rel),
-                    tol_feas: t.max(c.tol_feas),
-                    ..c
-                },
+                Some(t) => c.with_tolerance(t.max(c.tol_gap_abs).max(c.tol_feas)),
                 None => c,
             }
         } else {
@@ -12080,12 +12075,7 @@ pub fn default_settings() -> scvx::Settings<Real> {
                 None => c,
             };
             match s.subproblem_tolerance {
-                Some(t) => ::solver_core::conic::Settings {
-                    tol_gap_abs: t,
-                    tol_gap_rel: t,
-                    tol_feas: t,
-                    ..c
-                },
+                Some(t) => c.with_tolerance(t),
                 None => c,
             }
         },

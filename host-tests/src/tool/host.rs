@@ -121,12 +121,7 @@ pub fn settings_of(model: &Lowered) -> Settings<f64> {
                 None => c,
             };
             match s.subproblem_tolerance {
-                Some(t) => solver_core::conic::Settings {
-                    tol_gap_abs: t,
-                    tol_gap_rel: t,
-                    tol_feas: t,
-                    ..c
-                },
+                Some(t) => c.with_tolerance(t),
                 None => c,
             }
         },

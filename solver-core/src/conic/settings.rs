@@ -106,6 +106,18 @@ impl<F: Float> Default for Settings<F> {
 }
 
 impl<F: Float> Settings<F> {
+    /// These settings with the absolute and relative gap tolerances and the
+    /// feasibility tolerance all set to `tol`.
+    #[must_use]
+    pub fn with_tolerance(self, tol: F) -> Self {
+        Settings {
+            tol_gap_abs: tol,
+            tol_gap_rel: tol,
+            tol_feas: tol,
+            ..self
+        }
+    }
+
     /// These settings with iterative refinement stopping once the residual
     /// of a Newton solve is at most `tol * (1 + |rhs|)` (relative and
     /// absolute tolerance `tol`), for callers such as successive
