@@ -5,10 +5,11 @@
 //! checked against Clarabel's answer for the same measured state.
 
 use host_tests::clarabel_ref;
+use host_tests::mpc::check;
 use host_tests::mpc::generated::{GENERATED_HORIZON, GeneratedStep};
-use host_tests::mpc::scenario::{STEPS, Scenario, simulate};
-use host_tests::mpc::step::{ClarabelStep, HostStep, StepOutcome, StepSolver};
-use host_tests::mpc::{self, NU, NX, U_MAX};
+use host_tests::mpc::scenario::Scenario;
+use host_tests::mpc::step::{HostStep, StepSolver};
+use host_tests::mpc::{self, NU};
 use solver_core::conic::{Settings, Status};
 
 /// Clarabel's settings for the reference answers: ours (the per-step
@@ -85,99 +86,10 @@ fn generated_crate_solves_the_cold_problem_like_the_host_runtime() {
     assert!((again.objective + constant - 4004.949602).abs() < 1e-4);
 }
 
-/// Runs `ours` and, at every step and for the same measured state and
-/// window, Clarabel at 1e-10; records the largest input difference.
-struct Checked<S> {
-    ours: S,
-    clarabel: ClarabelStep,
-    worst_du: f64,
-    clarabel_iterations: Vec<usize>,
-}
-
-impl<S: StepSolver> StepSolver for Checked<S> {
-    fn horizon(&self) -> usize {
-        self.ours.horizon()
-    }
-
-    fn step(&mut self, x0: &[f64; NX], refs: &[[f64; NX]]) -> StepOutcome {
-        let ours = self.ours.step(x0, refs);
-        let theirs = self.clarabel.step(x0, refs);
-        assert_eq!(theirs.status, Status::Solved, "Clarabel step");
-        self.worst_du = self.worst_du.max(max_abs_diff(&ours.u0, &theirs.u0));
-        self.clarabel_iterations.push(theirs.iterations);
-        ours
-    }
-
-    fn solution(&self) -> &[f64] {
-        self.ours.solution()
-    }
-}
-
-fn checked<S: StepSolver>(ours: S) -> Checked<S> {
-    let horizon = ours.horizon();
-    Checked {
-        ours,
-        clarabel: ClarabelStep::new(horizon, &reference_settings()).expect("Clarabel setup"),
-        worst_du: 0.0,
-        clarabel_iterations: Vec::new(),
-    }
-}
-
-/// Ideal closed-loop position RMS of `linear_mpc.md` (exact canonical MPC).
-fn ideal_rms(horizon: usize, scenario: Scenario) -> f64 {
-    let row = match horizon {
-        10 => [0.4427, 0.5803, 1.5958],
-        20 => [0.0547, 0.2012, 0.6864],
-        30 => [0.0513, 0.1494, 0.6830],
-        _ => unreachable!("no published figure for N = {horizon}"),
-    };
-    match scenario {
-        Scenario::Fig8v => row[0],
-        Scenario::Fig8 => row[1],
-        Scenario::Hover => row[2],
-    }
-}
-
+/// The closed loop of `ours` on `scenario` against Clarabel at
+/// [`reference_settings`] ([`check::check_closed_loop`]).
 fn check_closed_loop<S: StepSolver>(ours: S, scenario: Scenario, du_tol: f64) {
-    let horizon = ours.horizon();
-    let mut solver = checked(ours);
-    let run = simulate(&mut solver, scenario, STEPS);
-    let name = scenario.name();
-    assert_eq!(run.steps.len(), STEPS);
-    for (k, s) in run.steps.iter().enumerate() {
-        assert_eq!(s.status, Status::Solved, "N = {horizon} {name}: step {k}");
-    }
-    assert!(
-        solver.worst_du < du_tol,
-        "N = {horizon} {name}: max |u0 - u0_clarabel| = {:e}",
-        solver.worst_du
-    );
-    let ideal = ideal_rms(horizon, scenario);
-    assert!(
-        (run.tracking_rms - ideal).abs() < 1e-3,
-        "N = {horizon} {name}: tracking RMS {} against {ideal}",
-        run.tracking_rms
-    );
-    // every applied input stays within its box (up to the solve tolerance)
-    for s in &run.steps {
-        assert!(s.u0.iter().all(|u| u.abs() <= U_MAX + 1e-7));
-    }
-    let saturated = run
-        .steps
-        .iter()
-        .flat_map(|s| s.u0)
-        .filter(|u| u.abs() > U_MAX - 1e-6)
-        .count();
-    let fraction = saturated as f64 / (NU * STEPS) as f64;
-    match scenario {
-        // "No input bound is reached."
-        Scenario::Fig8v | Scenario::Fig8 => assert_eq!(saturated, 0, "{name}"),
-        // "6-9 % of the applied inputs lie on a bound."
-        Scenario::Hover => assert!(
-            (0.06..=0.09).contains(&fraction),
-            "N = {horizon} hover: {fraction} of the inputs on a bound"
-        ),
-    }
+    check::check_closed_loop(ours, scenario, &reference_settings(), du_tol, 1e-7);
 }
 
 #[test]

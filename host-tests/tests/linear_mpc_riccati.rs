@@ -10,12 +10,13 @@
 // index loops over the matrices read like the formulas they check
 #![allow(clippy::needless_range_loop)]
 use host_tests::clarabel_ref;
+use host_tests::mpc::check;
 use host_tests::mpc::riccati::{
     GENERATED_RICCATI_HORIZON, GeneratedRiccatiStep, RiccatiStep, decision_vector, model,
     set_step_data, step_settings,
 };
-use host_tests::mpc::scenario::{STEPS, Scenario, simulate};
-use host_tests::mpc::step::{ClarabelStep, StepOutcome, StepSolver};
+use host_tests::mpc::scenario::{STEPS, Scenario};
+use host_tests::mpc::step::{ClarabelStep, StepSolver};
 use host_tests::mpc::{self, A, B, NU, NX, Q_DIAG, R_DIAG, U_MAX, X_MAX};
 use solver_core::lqip::{Bounds, Dense, Dynamics, Settings, Solver, Status};
 
@@ -130,95 +131,11 @@ fn generated_crate_holds_the_problem_data_and_solves_like_the_runtime() {
     assert!(c.iterations <= a.iterations);
 }
 
-/// Runs `ours` and, at every step and for the same measured state and
-/// window, Clarabel at 1e-12; records the largest input difference.
-struct Checked<S> {
-    ours: S,
-    clarabel: ClarabelStep,
-    worst_du: f64,
-}
-
-impl<S: StepSolver> StepSolver for Checked<S> {
-    fn horizon(&self) -> usize {
-        self.ours.horizon()
-    }
-
-    fn step(&mut self, x0: &[f64; NX], refs: &[[f64; NX]]) -> StepOutcome {
-        let ours = self.ours.step(x0, refs);
-        let theirs = self.clarabel.step(x0, refs);
-        assert_eq!(theirs.status, Status::Solved, "Clarabel step");
-        self.worst_du = self.worst_du.max(max_abs_diff(&ours.u0, &theirs.u0));
-        ours
-    }
-
-    fn solution(&self) -> &[f64] {
-        self.ours.solution()
-    }
-
-    fn restart(&mut self) {
-        self.ours.restart();
-    }
-}
-
-/// Ideal closed-loop position RMS of `linear_mpc.md` (exact canonical MPC).
-fn ideal_rms(horizon: usize, scenario: Scenario) -> f64 {
-    let row = match horizon {
-        10 => [0.4427, 0.5803, 1.5958],
-        20 => [0.0547, 0.2012, 0.6864],
-        30 => [0.0513, 0.1494, 0.6830],
-        _ => unreachable!("no published figure for N = {horizon}"),
-    };
-    match scenario {
-        Scenario::Fig8v => row[0],
-        Scenario::Fig8 => row[1],
-        Scenario::Hover => row[2],
-    }
-}
-
-/// Closed loop of `ours` on `scenario`; returns the largest
-/// `|u0 - u0_clarabel|` and the iteration counts.
+/// The closed loop of `ours` on `scenario` against Clarabel at
+/// [`reference_settings`] ([`check::check_closed_loop`]); the iterations
+/// per step.
 fn check_closed_loop<S: StepSolver>(ours: S, scenario: Scenario, du_tol: f64) -> Vec<usize> {
-    let horizon = ours.horizon();
-    let mut solver = Checked {
-        ours,
-        clarabel: ClarabelStep::new(horizon, &reference_settings()).expect("Clarabel setup"),
-        worst_du: 0.0,
-    };
-    let run = simulate(&mut solver, scenario, STEPS);
-    let name = scenario.name();
-    assert_eq!(run.steps.len(), STEPS);
-    for (k, s) in run.steps.iter().enumerate() {
-        assert_eq!(s.status, Status::Solved, "N = {horizon} {name}: step {k}");
-    }
-    assert!(
-        solver.worst_du < du_tol,
-        "N = {horizon} {name}: max |u0 - u0_clarabel| = {:e}",
-        solver.worst_du
-    );
-    let ideal = ideal_rms(horizon, scenario);
-    assert!(
-        (run.tracking_rms - ideal).abs() < 1e-3,
-        "N = {horizon} {name}: tracking RMS {} against {ideal}",
-        run.tracking_rms
-    );
-    for s in &run.steps {
-        assert!(s.u0.iter().all(|u| u.abs() <= U_MAX + 1e-9));
-    }
-    let saturated = run
-        .steps
-        .iter()
-        .flat_map(|s| s.u0)
-        .filter(|u| u.abs() > U_MAX - 1e-6)
-        .count();
-    let fraction = saturated as f64 / (NU * STEPS) as f64;
-    match scenario {
-        Scenario::Fig8v | Scenario::Fig8 => assert_eq!(saturated, 0, "{name}"),
-        Scenario::Hover => assert!(
-            (0.06..=0.09).contains(&fraction),
-            "N = {horizon} hover: {fraction} of the inputs on a bound"
-        ),
-    }
-    run.steps.iter().map(|s| s.iterations).collect()
+    check::check_closed_loop(ours, scenario, &reference_settings(), du_tol, 1e-9)
 }
 
 #[test]

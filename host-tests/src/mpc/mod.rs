@@ -17,6 +17,7 @@
 //! first `NX` rows) and `c` depend on the measured state and the reference;
 //! everything else is structural, so one generated crate serves every step.
 
+pub mod check;
 pub mod generated;
 pub mod report;
 pub mod riccati;

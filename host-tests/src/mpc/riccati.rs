@@ -122,6 +122,30 @@ pub fn set_step_data<T: solver_core::Float, const H: usize, D: Dynamics<T, NX, N
     }
 }
 
+/// Solves one step, from the last solution shifted one stage when
+/// `shifted` and not `fresh` (the first step of a loop), and writes the
+/// decision vector into `z`.
+fn solve_step<const H: usize, D: Dynamics<f64, NX, NU>>(
+    solver: &mut Solver<f64, NX, NU, H, D>,
+    shifted: bool,
+    fresh: &mut bool,
+    z: &mut Vec<f64>,
+) -> StepOutcome {
+    let info = if shifted && !*fresh {
+        solver.solve_shifted()
+    } else {
+        solver.solve()
+    };
+    *fresh = false;
+    decision_vector(solver, z);
+    StepOutcome {
+        status: info.status,
+        iterations: info.iterations,
+        objective: info.objective,
+        u0: solver.first_input(),
+    }
+}
+
 /// The decision vector `z = [u_0, x_1, ..., u_{N-2}, x_{N-1}]` of an
 /// `lqip` solution.
 pub fn decision_vector<T: solver_core::Float, const H: usize, D: Dynamics<T, NX, NU>>(
@@ -147,19 +171,7 @@ impl<const H: usize> StepSolver for RiccatiStep<H> {
 
     fn step(&mut self, x0: &[f64; NX], refs: &[[f64; NX]]) -> StepOutcome {
         set_step_data(&mut self.solver, x0, refs);
-        let info = if self.shifted && !self.fresh {
-            self.solver.solve_shifted()
-        } else {
-            self.solver.solve()
-        };
-        self.fresh = false;
-        decision_vector(&self.solver, &mut self.z);
-        StepOutcome {
-            status: info.status,
-            iterations: info.iterations,
-            objective: info.objective,
-            u0: self.solver.first_input(),
-        }
+        solve_step(&mut self.solver, self.shifted, &mut self.fresh, &mut self.z)
     }
 
     fn solution(&self) -> &[f64] {
@@ -237,19 +249,7 @@ impl StepSolver for GeneratedRiccatiStep {
             *dst = *r;
         }
         self.solver.set_tracking(x0, &reference);
-        let info = if self.shifted && !self.fresh {
-            self.solver.solve_shifted()
-        } else {
-            self.solver.solve()
-        };
-        self.fresh = false;
-        decision_vector(&self.solver, &mut self.z);
-        StepOutcome {
-            status: info.status,
-            iterations: info.iterations,
-            objective: info.objective,
-            u0: self.solver.first_input(),
-        }
+        solve_step(&mut self.solver, self.shifted, &mut self.fresh, &mut self.z)
     }
 
     fn solution(&self) -> &[f64] {

@@ -387,34 +387,19 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize, D: Dynamics<T, 
     fn initialize(&mut self) -> bool {
         let xb = self.model.x_bounds;
         let ub = self.model.u_bounds;
+        // each present bound adds 1/2 (v - bound)^2: curvature 1, gradient -bound
+        let start = |lin: T, upper: Option<T>, lower: Option<T>| {
+            [upper, lower]
+                .into_iter()
+                .flatten()
+                .fold((T::ZERO, lin), |(d, g), v| (d + T::ONE, g - v))
+        };
         for k in 0..H {
             for i in 0..NX {
-                let mut d = T::ZERO;
-                let mut g = self.q_lin[k][i];
-                if let Some(v) = xb.upper[i] {
-                    d += T::ONE;
-                    g -= v;
-                }
-                if let Some(v) = xb.lower[i] {
-                    d += T::ONE;
-                    g -= v;
-                }
-                self.dx[k][i] = d;
-                self.gx[k][i] = g;
+                (self.dx[k][i], self.gx[k][i]) = start(self.q_lin[k][i], xb.upper[i], xb.lower[i]);
             }
             for i in 0..NU {
-                let mut d = T::ZERO;
-                let mut g = self.r_lin[k][i];
-                if let Some(v) = ub.upper[i] {
-                    d += T::ONE;
-                    g -= v;
-                }
-                if let Some(v) = ub.lower[i] {
-                    d += T::ONE;
-                    g -= v;
-                }
-                self.du[k][i] = d;
-                self.gu[k][i] = g;
+                (self.du[k][i], self.gu[k][i]) = start(self.r_lin[k][i], ub.upper[i], ub.lower[i]);
             }
         }
         self.e = self.c;
