@@ -59,6 +59,20 @@ fn column_nonzeros(m: &[Vec<f64>], j: usize) -> Vec<(usize, f64)> {
         .collect()
 }
 
+/// `sum_k m_kj operand(k)` over the nonzeros of column `j` of `m`.
+fn column_combination(
+    m: &[Vec<f64>],
+    j: usize,
+    scalar: Scalar,
+    operand: impl Fn(Literal) -> TokenStream,
+) -> TokenStream {
+    let terms: Vec<(f64, TokenStream)> = column_nonzeros(m, j)
+        .into_iter()
+        .map(|(k, w)| (w, operand(idx(k))))
+        .collect();
+    combination(&terms, scalar)
+}
+
 /// `[sum_j m_ij v[j] for each row i]` (`transposed`: `m'v`).
 fn matrix_vector(m: &[Vec<f64>], transposed: bool, v: &TokenStream, scalar: Scalar) -> TokenStream {
     let (rows, cols) = (m.len(), m.first().map_or(0, Vec::len));
@@ -95,51 +109,21 @@ pub fn emit_dynamics(p: &MpcProblem, scalar: Scalar) -> TokenStream {
     let bt_x = matrix_vector(b, true, &v, scalar);
     // B'M: row c is sum_k B_kc M[k], looped over the columns
     let bt_m = (0..nu).map(|c| {
-        let terms: Vec<(f64, TokenStream)> = column_nonzeros(b, c)
-            .into_iter()
-            .map(|(k, w)| {
-                let k = idx(k);
-                (w, quote!(m[#k][j]))
-            })
-            .collect();
-        let e = combination(&terms, scalar);
+        let e = column_combination(b, c, scalar, |k| quote!(m[#k][j]));
         let c = idx(c);
         quote!(out[#c][j] = #e;)
     });
     // M B for an NU x NX M: looped over the rows of M
-    let m_b_row = (0..nu).map(|d| {
-        let terms: Vec<(f64, TokenStream)> = column_nonzeros(b, d)
-            .into_iter()
-            .map(|(k, w)| {
-                let k = idx(k);
-                (w, quote!(m_row[#k]))
-            })
-            .collect();
-        combination(&terms, scalar)
-    });
+    let m_b_row = (0..nu).map(|d| column_combination(b, d, scalar, |k| quote!(m_row[#k])));
     // A'SA: (S A)' = A'S by rows (S symmetric), transposed to S A, then
     // A'(S A) by rows
     let ats = (0..nx).map(|j| {
-        let terms: Vec<(f64, TokenStream)> = column_nonzeros(a, j)
-            .into_iter()
-            .map(|(l, w)| {
-                let l = idx(l);
-                (w, quote!(s[#l][i]))
-            })
-            .collect();
-        let e = combination(&terms, scalar);
+        let e = column_combination(a, j, scalar, |l| quote!(s[#l][i]));
         let j = idx(j);
         quote!(ats[#j][i] = #e;)
     });
     let atsa = (0..nx).map(|i| {
-        let terms: Vec<(f64, TokenStream)> = column_nonzeros(a, i)
-            .into_iter()
-            .map(|(k, w)| {
-                let k = idx(k);
-                (w, quote!(sa[#k][j]))
-            })
-            .collect();
-        let e = combination(&terms, scalar);
+        let e = column_combination(a, i, scalar, |k| quote!(sa[#k][j]));
         let i = idx(i);
         quote!(out[#i][j] = #e;)
     });
