@@ -1,7 +1,8 @@
 //! Firmware proof for the generated solver crates.
 //!
 //! Every crate under `generated/` that exposes a `Solver` (the conic API of
-//! `trajgen socp generate` or the SCvx API of a model crate) is linked into
+//! `trajgen socp generate`, the SCvx API of a model crate, or the Riccati
+//! linear-MPC API of `trajgen mpc generate`) is linked into
 //! the firmware harness (`host-tests/firmware/`), built for a Cortex-M7
 //! (`mps2-an500`, 2 MiB flash / 1 MiB RAM) and, for single-precision crates,
 //! a Cortex-M4F (`mps2-an386`, 1 MiB / 192 KiB), and run under QEMU. A conic
@@ -10,7 +11,8 @@
 //! host build of the same crate (in process for the committed conic crates,
 //! otherwise a host binary of the same case package).
 //!
-//! Measurements (sizes, painted stack, exact instruction count of one solve)
+//! Measurements (sizes, painted stack, exact instruction count of one solve;
+//! for an MPC crate, of a ten-step closed loop)
 //! go to `target/firmware-report.json` and a table in
 //! `target/firmware-report.txt`.
 //!
@@ -66,6 +68,9 @@ enum Kind {
     /// A model crate with an SCvx `solver` module: `solve(observer) ->
     /// Summary`, `states()`, `controls()`.
     Scvx,
+    /// `trajgen mpc generate`: `new_solver()` const, `set_tracking`,
+    /// `solve()` / `solve_shifted()`, `first_input()`.
+    Mpc,
 }
 
 impl Kind {
@@ -73,6 +78,7 @@ impl Kind {
         match self {
             Kind::Conic => "conic",
             Kind::Scvx => "scvx",
+            Kind::Mpc => "mpc",
         }
     }
 
@@ -81,6 +87,7 @@ impl Kind {
         match self {
             Kind::Conic => status == "Solved" || status == "AlmostSolved",
             Kind::Scvx => status == "Converged",
+            Kind::Mpc => status == "Solved",
         }
     }
 }
@@ -230,6 +237,24 @@ fn scvx_scalar(solver: &str, model: &str) -> Option<&'static str> {
     }
 }
 
+/// The scalar of a linear-MPC crate with the Riccati solver API that
+/// `case/mpc/firmware.rs` drives.
+fn mpc_scalar(lib: &str) -> Option<&'static str> {
+    if !(lib.contains("::solver_core::lqip::Solver<")
+        && lib.contains("pub const fn new_solver() -> Solver")
+        && lib.contains("pub const STORAGE_BYTES: usize"))
+    {
+        return None;
+    }
+    if lib.contains("pub type Real = f64;") {
+        Some("f64")
+    } else if lib.contains("pub type Real = f32;") {
+        Some("f32")
+    } else {
+        None
+    }
+}
+
 /// `--input FILE` of a `trajgen socp generate` header.
 fn socp_input(lib: &str) -> Option<String> {
     let line = lib.lines().find(|l| l.contains("trajgen socp generate"))?;
@@ -346,9 +371,11 @@ fn crates() -> &'static [Crate] {
                 (Kind::Conic, scalar)
             } else if let Some(scalar) = scvx_scalar(&read("solver.rs"), &read("model.rs")) {
                 (Kind::Scvx, scalar)
+            } else if let Some(scalar) = mpc_scalar(&lib) {
+                (Kind::Mpc, scalar)
             } else {
                 println!(
-                    "{name}: neither the conic nor the SCvx solver API, not run as firmware \
+                    "{name}: none of the conic, SCvx or MPC solver APIs, not run as firmware \
                      (built for the target by tests/no_std_targets.rs)"
                 );
                 continue;
@@ -652,7 +679,7 @@ fn run_case(c: &Crate, case: &str, part: &Part, failures: &mut Vec<String>) -> V
     if (code == Some(0)) != (solved && field(&out, "stack_exhausted") == Some("false")) {
         failures.push(format!("{what}: exit status {code:?} with status {status}"));
     }
-    if c.kind == Kind::Conic && c.scalar == "f64" && !solved {
+    if c.kind != Kind::Scvx && c.scalar == "f64" && !solved {
         failures.push(format!("{what}: double-precision solve ends {status}"));
     }
     let counts_text = fs::read_to_string(&counts).unwrap_or_default();
@@ -863,6 +890,13 @@ fn quadrotor_race_firmware_run_matches_the_host() {
     });
 }
 
+/// The Riccati linear-MPC crate: a ten-step closed loop (cold first step,
+/// then warm-started), in every CI run.
+#[test]
+fn mpc_firmware_run_matches_the_host_and_is_measured() {
+    run_kind(Kind::Mpc);
+}
+
 /// Every model crate (about ten minutes on two cores; run with `--ignored`).
 #[test]
 #[ignore = "long: every model crate under QEMU, about 10 minutes"]
@@ -927,6 +961,12 @@ fn panic_never(kind: Kind, select: impl Fn(&str) -> bool) {
 #[test]
 fn conic_solve_links_without_panic_paths() {
     panic_never(Kind::Conic, |_| true);
+}
+
+/// The MPC crate's cold and warm-started solves have no reachable panic path.
+#[test]
+fn mpc_solve_links_without_panic_paths() {
+    panic_never(Kind::Mpc, |_| true);
 }
 
 /// The quadrotor race's SCvx solve (discretization, subproblem fill, conic

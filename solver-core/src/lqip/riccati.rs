@@ -210,7 +210,9 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize> Riccati<T, NX, 
                 }
             }
             let (before, _) = self.p.split_at_mut(k);
-            let next = &mut before[k - 1];
+            let Some(next) = before.last_mut() else {
+                return false;
+            };
             dynamics.at_s_a(&pbar, next);
             for (p_row, q_row) in next.iter_mut().zip(&model.q) {
                 for (p, q) in p_row.iter_mut().zip(q_row) {
