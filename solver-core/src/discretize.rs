@@ -21,7 +21,8 @@
 //! matrices (see [`affine_term`]).
 //!
 //! Only the structural nonzeros of `A` and `B` are touched: the products
-//! walk the generated sparsity tables.
+//! walk the generated sparsity tables, and each row of the variational
+//! state skips the leading columns of `Phi` that its sparsity keeps zero.
 
 use crate::Float;
 
@@ -128,6 +129,28 @@ pub fn integrate<F: Float, D: Dynamics<F>>(
     scratch: &mut [F],
     out: &mut [F],
 ) -> Result<(), DiscretizeError> {
+    let pattern = Pattern::new(st, hold).ok_or(DiscretizeError::Length)?;
+    integrate_in(
+        st, &pattern, dynamics, substeps, dtau, x0, u0, u1, s, scratch, out,
+    )
+}
+
+/// [`integrate`] with the [`Pattern`] of `st` built by the caller (once for
+/// every interval of a trajectory).
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn integrate_in<F: Float, D: Dynamics<F>>(
+    st: &Structure<'_>,
+    pattern: &Pattern,
+    dynamics: &D,
+    substeps: usize,
+    dtau: F,
+    x0: &[F],
+    u0: &[F],
+    u1: &[F],
+    s: F,
+    scratch: &mut [F],
+    out: &mut [F],
+) -> Result<(), DiscretizeError> {
     let (nx, nu) = (st.nx, st.nu);
     let w = st.width();
     let len = st.result_len();
@@ -138,6 +161,7 @@ pub fn integrate<F: Float, D: Dynamics<F>>(
         || u1.len() != nu
         || out.len() != len
         || scratch.len() < st.scratch_len()
+        || pattern.nx != nx
     {
         return Err(DiscretizeError::Length);
     }
@@ -182,6 +206,8 @@ pub fn integrate<F: Float, D: Dynamics<F>>(
             *e = F::ONE;
         }
     }
+    // the derivative writes only the pattern's entries; the others stay zero
+    k.iter_mut().for_each(|e| *e = F::ZERO);
     let h = dtau / F::from_usize(substeps);
     let half = F::from_f64(0.5);
     let two = F::ONE + F::ONE;
@@ -189,17 +215,18 @@ pub fn integrate<F: Float, D: Dynamics<F>>(
     let steps = F::from_usize(substeps);
     let ctx = Ctx {
         st,
-        hold,
+        pattern,
         u0,
         u1,
         s,
         w,
     };
+    let mut eval = Eval { f, ds, xs, u, a, b };
     for step in 0..substeps {
         let sigma0 = F::from_usize(step) / steps;
         let dsig = F::ONE / steps;
         // k1 at sigma0
-        ctx.derivative(dynamics, v, sigma0, k, f, ds, xs, u, a, b)?;
+        ctx.derivative(dynamics, v, sigma0, k, &mut eval)?;
         for (((ac, st), &vi), &ki) in acc
             .iter_mut()
             .zip(stage.iter_mut())
@@ -211,7 +238,7 @@ pub fn integrate<F: Float, D: Dynamics<F>>(
         }
         // k2 at the midpoint
         let mid = sigma0 + half * dsig;
-        ctx.derivative(dynamics, stage, mid, k, f, ds, xs, u, a, b)?;
+        ctx.derivative(dynamics, stage, mid, k, &mut eval)?;
         for (((ac, st), &vi), &ki) in acc
             .iter_mut()
             .zip(stage.iter_mut())
@@ -222,7 +249,7 @@ pub fn integrate<F: Float, D: Dynamics<F>>(
             *st = vi + half * h * ki;
         }
         // k3 at the midpoint
-        ctx.derivative(dynamics, stage, mid, k, f, ds, xs, u, a, b)?;
+        ctx.derivative(dynamics, stage, mid, k, &mut eval)?;
         for (((ac, st), &vi), &ki) in acc
             .iter_mut()
             .zip(stage.iter_mut())
@@ -233,7 +260,7 @@ pub fn integrate<F: Float, D: Dynamics<F>>(
             *st = vi + h * ki;
         }
         // k4 at the end
-        ctx.derivative(dynamics, stage, sigma0 + dsig, k, f, ds, xs, u, a, b)?;
+        ctx.derivative(dynamics, stage, sigma0 + dsig, k, &mut eval)?;
         for ((ac, vi), &ki) in acc.iter_mut().zip(v.iter_mut()).zip(k.iter()) {
             *ac += ki;
             *vi += h * sixth * *ac;
@@ -254,9 +281,80 @@ fn take<'a, F>(rest: &mut &'a mut [F], n: usize) -> Option<&'a mut [F]> {
     Some(a)
 }
 
+/// Rows of the augmented state whose first nonzero column a [`Pattern`]
+/// tracks; rows beyond are taken as dense.
+const TRACKED_ROWS: usize = 64;
+
+/// Where the variational part `[Phi | Bm | Bp | S]` of the augmented state
+/// can be nonzero, from the sparsity of `A` alone. Its row `r` evolves as
+/// `sum_c A[r][c] row_c` plus the `B` and `df/ds` terms, so row `r` of
+/// `Phi` can be nonzero only in the columns of the states that `r` reaches
+/// through `A` (itself included). With `first[r]` the smallest of them,
+/// the columns `1..1 + first[r]` of row `r` stay exactly zero through the
+/// integration; a row reaches whatever the rows it depends on reach, so
+/// `first[r] <= first[c]` for every entry `(r, c)` of `A`. `Bp` is zero
+/// under [`Hold::Zoh`].
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Pattern {
+    nx: usize,
+    foh: bool,
+    first: [u8; TRACKED_ROWS],
+}
+
+impl Pattern {
+    /// The pattern of `st` under `hold`; `None` when the structure is
+    /// inconsistent.
+    pub(crate) fn new(st: &Structure<'_>, hold: Hold) -> Option<Self> {
+        if !st.valid() {
+            return None;
+        }
+        let mut first = [0; TRACKED_ROWS];
+        for (r, f) in first.iter_mut().enumerate().take(st.nx) {
+            *f = u8::try_from(r).unwrap_or(0);
+        }
+        // the minima only decrease, so the sweeps end
+        loop {
+            let mut changed = false;
+            for (&r, &c) in st.a_rows.iter().zip(st.a_cols) {
+                let src = first.get(c).copied().unwrap_or(0);
+                if let Some(dst) = first.get_mut(r)
+                    && src < *dst
+                {
+                    *dst = src;
+                    changed = true;
+                }
+            }
+            if !changed {
+                break;
+            }
+        }
+        Some(Self {
+            nx: st.nx,
+            foh: hold == Hold::Foh,
+            first,
+        })
+    }
+
+    /// The first column of row `r` of the augmented state past the state
+    /// column that can be nonzero.
+    fn start(&self, r: usize) -> usize {
+        1 + usize::from(self.first.get(r).copied().unwrap_or(0))
+    }
+}
+
+/// Scratch of one model evaluation.
+struct Eval<'a, F> {
+    f: &'a mut [F],
+    ds: &'a mut [F],
+    xs: &'a mut [F],
+    u: &'a mut [F],
+    a: &'a mut [F],
+    b: &'a mut [F],
+}
+
 struct Ctx<'s, 'a, F> {
     st: &'s Structure<'a>,
-    hold: Hold,
+    pattern: &'s Pattern,
     u0: &'s [F],
     u1: &'s [F],
     s: F,
@@ -264,65 +362,65 @@ struct Ctx<'s, 'a, F> {
 }
 
 impl<F: Float> Ctx<'_, '_, F> {
-    /// Derivative of the augmented state `v` at interval fraction `sigma`.
-    #[allow(clippy::too_many_arguments)]
+    /// Derivative of the augmented state `v` at interval fraction `sigma`,
+    /// written into the pattern's entries of `dv`.
     fn derivative<D: Dynamics<F>>(
         &self,
         dynamics: &D,
         v: &[F],
         sigma: F,
         dv: &mut [F],
-        f: &mut [F],
-        ds: &mut [F],
-        xs: &mut [F],
-        u: &mut [F],
-        a: &mut [F],
-        b: &mut [F],
+        e: &mut Eval<'_, F>,
     ) -> Result<(), DiscretizeError> {
         let (nx, nu, w) = (self.st.nx, self.st.nu, self.w);
-        let (lm, lp) = match self.hold {
-            Hold::Foh => (F::ONE - sigma, sigma),
-            Hold::Zoh => (F::ONE, F::ZERO),
+        let (lm, lp) = if self.pattern.foh {
+            (F::ONE - sigma, sigma)
+        } else {
+            (F::ONE, F::ZERO)
         };
-        for ((uj, &a), &b) in u.iter_mut().zip(self.u0).zip(self.u1) {
+        for ((uj, &a), &b) in e.u.iter_mut().zip(self.u0).zip(self.u1) {
             *uj = lm * a + lp * b;
         }
-        for (r, xr) in xs.iter_mut().enumerate() {
+        for (r, xr) in e.xs.iter_mut().enumerate() {
             *xr = v.get(r * w).copied().unwrap_or(F::ZERO);
         }
-        if !dynamics.eval(xs, u, self.s, f, a, b, ds) {
+        if !dynamics.eval(e.xs, e.u, self.s, e.f, e.a, e.b, e.ds) {
             return Err(DiscretizeError::Dynamics);
         }
         // dv = A * v[:, 1..] + [f | 0 | B lm | B lp | ds]
-        for (r, (&fr, &dr)) in f.iter().zip(ds.iter()).enumerate() {
-            let Some(row) = dv.get_mut(r * w..(r + 1) * w) else {
+        for (r, (&fr, &dr)) in e.f.iter().zip(e.ds.iter()).enumerate() {
+            let Some(row) = dv.get_mut(r * w + self.pattern.start(r)..(r + 1) * w) else {
                 return Err(DiscretizeError::Length);
             };
-            row.iter_mut().for_each(|e| *e = F::ZERO);
-            if let Some(e) = row.first_mut() {
-                *e = fr;
+            row.iter_mut().for_each(|x| *x = F::ZERO);
+            if let Some(x) = row.last_mut() {
+                *x = dr;
             }
-            if let Some(e) = row.last_mut() {
-                *e = dr;
+            if let Some(x) = dv.get_mut(r * w) {
+                *x = fr;
             }
         }
-        for ((&r, &c), &val) in self.st.a_rows.iter().zip(self.st.a_cols).zip(a.iter()) {
+        for ((&r, &c), &val) in self.st.a_rows.iter().zip(self.st.a_cols).zip(e.a.iter()) {
+            // row c is zero before start(c) >= start(r)
+            let start = self.pattern.start(c);
             let (Some(dst), Some(src)) = (
-                dv.get_mut(r * w + 1..(r + 1) * w),
-                v.get(c * w + 1..(c + 1) * w),
+                dv.get_mut(r * w + start..(r + 1) * w),
+                v.get(c * w + start..(c + 1) * w),
             ) else {
                 return Err(DiscretizeError::Length);
             };
-            for (d, &e) in dst.iter_mut().zip(src) {
-                *d += val * e;
+            for (d, &x) in dst.iter_mut().zip(src) {
+                *d += val * x;
             }
         }
-        for ((&r, &c), &val) in self.st.b_rows.iter().zip(self.st.b_cols).zip(b.iter()) {
-            if let Some(e) = dv.get_mut(r * w + 1 + nx + c) {
-                *e += val * lm;
+        for ((&r, &c), &val) in self.st.b_rows.iter().zip(self.st.b_cols).zip(e.b.iter()) {
+            if let Some(x) = dv.get_mut(r * w + 1 + nx + c) {
+                *x += val * lm;
             }
-            if let Some(e) = dv.get_mut(r * w + 1 + nx + nu + c) {
-                *e += val * lp;
+            if self.pattern.foh
+                && let Some(x) = dv.get_mut(r * w + 1 + nx + nu + c)
+            {
+                *x += val * lp;
             }
         }
         Ok(())
@@ -370,4 +468,206 @@ pub fn affine_term<F: Float>(
         *zr = acc;
     }
     true
+}
+
+#[cfg(test)]
+mod tests {
+    extern crate std;
+    use super::*;
+    use std::vec;
+    use std::vec::Vec;
+
+    /// `f_r = s * (sum over A entries (r, c) of alpha_k sin(x_c)
+    /// + sum over B entries (r, j) of beta_k u_j)` with its exact Jacobians.
+    struct Sines<'a> {
+        st: Structure<'a>,
+    }
+
+    fn alpha(k: usize) -> f64 {
+        0.7 - 0.13 * k as f64
+    }
+
+    fn beta(k: usize) -> f64 {
+        0.4 + 0.21 * k as f64
+    }
+
+    impl Dynamics<f64> for Sines<'_> {
+        fn eval(
+            &self,
+            x: &[f64],
+            u: &[f64],
+            s: f64,
+            f: &mut [f64],
+            a: &mut [f64],
+            b: &mut [f64],
+            ds: &mut [f64],
+        ) -> bool {
+            ds.iter_mut().for_each(|e| *e = 0.0);
+            for (k, (&r, &c)) in self.st.a_rows.iter().zip(self.st.a_cols).enumerate() {
+                ds[r] += alpha(k) * x[c].sin();
+                a[k] = s * alpha(k) * x[c].cos();
+            }
+            for (k, (&r, &c)) in self.st.b_rows.iter().zip(self.st.b_cols).enumerate() {
+                ds[r] += beta(k) * u[c];
+                b[k] = s * beta(k);
+            }
+            for (fr, &dr) in f.iter_mut().zip(ds.iter()) {
+                *fr = s * dr;
+            }
+            true
+        }
+    }
+
+    /// The textbook form: RK4 on the dense augmented state, every product
+    /// over every column.
+    #[allow(clippy::too_many_arguments)]
+    fn dense(
+        st: &Structure<'_>,
+        d: &Sines<'_>,
+        hold: Hold,
+        substeps: usize,
+        dtau: f64,
+        x0: &[f64],
+        u0: &[f64],
+        u1: &[f64],
+        s: f64,
+    ) -> Vec<f64> {
+        let (nx, nu, w) = (st.nx, st.nu, st.width());
+        let deriv = |v: &[f64], sigma: f64| {
+            let (lm, lp) = match hold {
+                Hold::Foh => (1.0 - sigma, sigma),
+                Hold::Zoh => (1.0, 0.0),
+            };
+            let u: Vec<f64> = u0.iter().zip(u1).map(|(a, b)| lm * a + lp * b).collect();
+            let x: Vec<f64> = (0..nx).map(|r| v[r * w]).collect();
+            let (mut f, mut ds) = (vec![0.0; nx], vec![0.0; nx]);
+            let mut a = vec![0.0; st.a_rows.len()];
+            let mut b = vec![0.0; st.b_rows.len()];
+            assert!(d.eval(&x, &u, s, &mut f, &mut a, &mut b, &mut ds));
+            let mut dv = vec![0.0; nx * w];
+            for r in 0..nx {
+                dv[r * w] = f[r];
+                dv[r * w + w - 1] = ds[r];
+            }
+            for (k, (&r, &c)) in st.a_rows.iter().zip(st.a_cols).enumerate() {
+                for j in 1..w {
+                    dv[r * w + j] += a[k] * v[c * w + j];
+                }
+            }
+            for (k, (&r, &c)) in st.b_rows.iter().zip(st.b_cols).enumerate() {
+                dv[r * w + 1 + nx + c] += b[k] * lm;
+                dv[r * w + 1 + nx + nu + c] += b[k] * lp;
+            }
+            dv
+        };
+        let mut v = vec![0.0; nx * w];
+        for r in 0..nx {
+            v[r * w] = x0[r];
+            v[r * w + 1 + r] = 1.0;
+        }
+        let h = dtau / substeps as f64;
+        let sixth = 1.0 / 6.0;
+        for step in 0..substeps {
+            let (s0, ds) = (step as f64 / substeps as f64, 1.0 / substeps as f64);
+            let comb = |v: &[f64], k: &[f64], c: f64| -> Vec<f64> {
+                v.iter().zip(k).map(|(a, b)| a + c * b).collect()
+            };
+            let k1 = deriv(&v, s0);
+            let k2 = deriv(&comb(&v, &k1, 0.5 * h), s0 + 0.5 * ds);
+            let k3 = deriv(&comb(&v, &k2, 0.5 * h), s0 + 0.5 * ds);
+            let k4 = deriv(&comb(&v, &k3, h), s0 + ds);
+            for i in 0..v.len() {
+                let mut acc = k1[i];
+                acc += 2.0 * k2[i];
+                acc += 2.0 * k3[i];
+                acc += k4[i];
+                v[i] += h * sixth * acc;
+            }
+        }
+        v
+    }
+
+    fn check(st: &Structure<'_>, hold: Hold) {
+        let d = Sines { st: *st };
+        let (nx, nu) = (st.nx, st.nu);
+        let x0: Vec<f64> = (0..nx).map(|i| 0.3 + 0.17 * i as f64).collect();
+        let u0: Vec<f64> = (0..nu).map(|j| 1.0 - 0.4 * j as f64).collect();
+        let u1: Vec<f64> = (0..nu).map(|j| -0.5 + 0.3 * j as f64).collect();
+        let (dtau, s) = (0.25, 1.7);
+        let mut scratch = vec![f64::NAN; st.scratch_len()];
+        let mut out = vec![f64::NAN; st.result_len()];
+        integrate(
+            st,
+            &d,
+            hold,
+            4,
+            dtau,
+            &x0,
+            &u0,
+            &u1,
+            s,
+            &mut scratch,
+            &mut out,
+        )
+        .unwrap();
+        let want = dense(st, &d, hold, 4, dtau, &x0, &u0, &u1, s);
+        for (i, (o, w)) in out.iter().zip(&want).enumerate() {
+            assert_eq!(o.to_bits(), w.to_bits(), "{hold:?} entry {i}: {o} vs {w}");
+        }
+        // the skipped entries are structural zeros, the others not all zero
+        assert!(want.iter().filter(|e| **e != 0.0).count() > 2 * nx);
+    }
+
+    #[test]
+    fn skipping_the_zero_columns_changes_no_bit() {
+        // rows 0 to 2 reach state 0 (themselves or through A), rows 3 to
+        // 5 only states 3 to 5
+        let a_rows = [0, 0, 1, 2, 2, 3, 4, 5];
+        let a_cols = [3, 4, 0, 2, 1, 3, 5, 3];
+        let b_rows = [3, 5, 1];
+        let b_cols = [0, 1, 1];
+        let st = Structure {
+            nx: 6,
+            nu: 2,
+            a_rows: &a_rows,
+            a_cols: &a_cols,
+            b_rows: &b_rows,
+            b_cols: &b_cols,
+        };
+        let p = Pattern::new(&st, Hold::Foh).unwrap();
+        let starts: Vec<usize> = (0..6).map(|r| p.start(r)).collect();
+        assert_eq!(starts, [1, 1, 1, 4, 4, 4]);
+        check(&st, Hold::Foh);
+        check(&st, Hold::Zoh);
+    }
+
+    #[test]
+    fn rows_beyond_the_tracked_ones_are_dense() {
+        // a chain r -> r + 1 across the tracked rows, a tracked row that
+        // reaches an untracked one and untracked rows reaching back
+        let n = TRACKED_ROWS + 6;
+        let mut a_rows = vec![];
+        let mut a_cols = vec![];
+        for r in 10..30 {
+            a_rows.push(r);
+            a_cols.push(r + 1);
+        }
+        a_rows.extend([5, n - 1, n - 2]);
+        a_cols.extend([n - 2, 12, n - 1]);
+        let st = Structure {
+            nx: n,
+            nu: 1,
+            a_rows: &a_rows,
+            a_cols: &a_cols,
+            b_rows: &[20, n - 1],
+            b_cols: &[0, 0],
+        };
+        let p = Pattern::new(&st, Hold::Foh).unwrap();
+        assert_eq!(
+            [p.start(5), p.start(10), p.start(31), p.start(n - 1)],
+            [1, 11, 32, 1]
+        );
+        check(&st, Hold::Foh);
+        check(&st, Hold::Zoh);
+    }
 }

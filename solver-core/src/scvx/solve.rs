@@ -427,6 +427,9 @@ fn linearize<F: Float, M: Model<F>>(
     let (nx, nu) = (lay.nx, lay.nu);
     let rl = st.result_len();
     let dtau = F::ONE / F::from_usize(lay.intervals());
+    let Some(pattern) = discretize::Pattern::new(st, settings.hold) else {
+        return false;
+    };
     for k in 0..lay.intervals() {
         let (Some(x0), Some(u0), Some(u1), Some(out)) = (
             x.get(k * nx..(k + 1) * nx),
@@ -436,10 +439,10 @@ fn linearize<F: Float, M: Model<F>>(
         ) else {
             return false;
         };
-        let r = discretize::integrate(
+        let r = discretize::integrate_in(
             st,
+            &pattern,
             model,
-            settings.hold,
             substeps,
             dtau,
             x0,
