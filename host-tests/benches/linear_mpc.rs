@@ -1,5 +1,5 @@
 //! Linear MPC benchmark (`shared/problems/linear_mpc.md`): per-step solve
-//! time of the closed loops on the figure-eight (`fig8v`) and the saturated
+//! time of the closed loops on the figure-eight (`fig8v`, `fig8`) and the saturated
 //! hover recovery, ours and Clarabel (its Rust crate, set up once, `q` and
 //! `b` updated in place) in the same run, at the peers' tolerance (1e-8,
 //! the runtime's and Clarabel's default) and at the per-step settings of
@@ -14,7 +14,7 @@
 //! crate and Clarabel start from their own points.
 //!
 //! ```text
-//! cargo bench -p host-tests --bench linear_mpc
+//! cargo bench -p host-tests --bench linear_mpc [-- [--riccati-only] [--horizon N]]
 //! cargo bench -p host-tests --bench linear_mpc -- --callgrind [fig8v|fig8|hover]
 //!     [--no-equilibrate] [--no-refine] [--tol-1e-8]
 //!     [--riccati [--floor F] | --riccati-cold] [--gap G]
@@ -153,16 +153,26 @@ fn main() {
             run.max_iterations(),
             worst_du
         );
+        let per_step: Vec<String> = run.steps.iter().map(|s| s.iterations.to_string()).collect();
+        println!("iterations per step: {}", per_step.join(" "));
         return;
     }
     let only_riccati = args.iter().any(|a| a == "--riccati-only");
+    let only_horizon: Option<usize> = args
+        .iter()
+        .position(|a| a == "--horizon")
+        .and_then(|i| args.get(i + 1))
+        .and_then(|v| v.parse().ok());
     let tolerances = [("1e-8", Settings::default()), ("1e-10", step_settings())];
     println!(
         "| N | loop | solver | tol | per step median / p99 / max [us] | iterations median / max | unsolved | position RMS [m] |"
     );
     println!("|---:|---|---|---|---|---|---:|---:|");
     for horizon in [10, 20, 30] {
-        for scenario in [Scenario::Fig8v, Scenario::Hover] {
+        if only_horizon.is_some_and(|h| h != horizon) {
+            continue;
+        }
+        for scenario in Scenario::ALL {
             for (tol, settings) in &tolerances {
                 let mut r = riccati(horizon, settings);
                 let l = timed(r.as_mut(), scenario, RUNS);

@@ -161,6 +161,68 @@ fn generated_crate_closed_loops_with_cold_starts() {
     check_closed_loop(GeneratedRiccatiStep::new().cold(), Scenario::Hover, 1e-6);
 }
 
+/// The cold hover solve at N = 10, 20, 30 ends on a polished point (zero
+/// complementarity) whose decision vector and objective match Clarabel's
+/// at 1e-12 (5e-7, which covers Clarabel's own error on the weakly active
+/// bounds, 1.9e-7 at N = 30; 1e-9 relative); with polishing off the
+/// interior-point iterate matches within the per-step tolerance (1e-6) and
+/// has a positive gap.
+#[test]
+fn polished_and_unpolished_cold_solves_match_clarabel() {
+    fn solve<const H: usize>(polish: bool) -> (solver_core::lqip::Info<f64>, Vec<f64>) {
+        let mut settings = step_settings();
+        if !polish {
+            settings.polish_mu = 0.0;
+        }
+        let mut s = Box::new(Solver::<f64, NX, NU, H>::new(model(), settings));
+        set_step_data(&mut s, &mpc::HOVER_X0, &vec![mpc::HOVER_REFERENCE; H]);
+        let info = s.solve();
+        let mut z = Vec::new();
+        decision_vector(&s, &mut z);
+        (info, z)
+    }
+    for horizon in [10, 20, 30] {
+        let reference = clarabel_ref::solve_with(&mpc::hover_qp(horizon), &reference_settings());
+        assert_eq!(reference.status, solver_core::conic::Status::Solved);
+        for polish in [true, false] {
+            let (info, z) = match horizon {
+                10 => solve::<9>(polish),
+                20 => solve::<19>(polish),
+                _ => solve::<29>(polish),
+            };
+            assert_eq!(
+                info.status,
+                Status::Solved,
+                "N = {horizon}, polish {polish}"
+            );
+            let dz = max_abs_diff(&z, &reference.x);
+            let dj = (info.objective - reference.objective).abs() / reference.objective.abs();
+            if polish {
+                assert_eq!(info.gap, 0.0, "N = {horizon}: not a polished point");
+                assert!(dz < 5e-7, "N = {horizon}: max |z - z_clarabel| = {dz:e}");
+                assert!(dj < 1e-9, "N = {horizon}: objective {dj:e} off");
+            } else {
+                assert!(info.gap > 0.0, "N = {horizon}");
+                assert!(dz < 1e-6, "N = {horizon}: max |z - z_clarabel| = {dz:e}");
+            }
+        }
+    }
+}
+
+/// Without polishing, the shifted closed loop of the hover recovery still
+/// matches Clarabel step by step.
+#[test]
+fn generated_crate_closed_loop_hover_recovery_without_polishing() {
+    let mut settings = step_settings();
+    settings.polish_mu = 0.0;
+    let it = check_closed_loop(
+        GeneratedRiccatiStep::with_settings(settings),
+        Scenario::Hover,
+        1e-6,
+    );
+    assert!(it.iter().all(|&n| n <= 20), "{it:?}");
+}
+
 /// Deterministic pseudo-random values in [-1, 1].
 fn values(seed: u64, n: usize) -> Vec<f64> {
     let mut state = seed;

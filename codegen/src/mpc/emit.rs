@@ -119,6 +119,7 @@ pub fn emit_lib(p: &MpcProblem, input: &str, scalar: Scalar) -> String {
     };
     let step_fraction = real(0.99, scalar);
     let floor = real(1e-3, scalar);
+    let polish_mu = real(1e-2, scalar);
     let dynamics = super::products::emit_dynamics(p, scalar);
     let file = quote! {
         #![doc = #header]
@@ -185,6 +186,8 @@ pub fn emit_lib(p: &MpcProblem, input: &str, scalar: Scalar) -> String {
             tol_infeas: #tol,
             min_step: #min_step,
             warm_start_floor: #floor,
+            polish_mu: #polish_mu,
+            polish_rounds: 5,
         };
         #dynamics
         /// The solver at this problem's sizes, with the products of

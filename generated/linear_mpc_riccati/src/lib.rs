@@ -167,6 +167,8 @@ pub const SETTINGS: Settings<Real> = Settings {
     tol_infeas: 1e-8,
     min_step: 1e-10,
     warm_start_floor: 0.001,
+    polish_mu: 0.01,
+    polish_rounds: 5,
 };
 /// The products with [`A`] and [`B`] over their nonzeros, the
 /// values written into the code. [`Dynamics::prepare`] accepts a

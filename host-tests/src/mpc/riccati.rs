@@ -44,11 +44,12 @@ pub fn model<T: solver_core::Float>() -> Model<T, NX, NU> {
 }
 
 /// The per-step settings: complementarity at `1e-13`, residuals at
-/// `1e-10`. The cost is flat along weakly active input bounds, so the
-/// inputs of the saturated hover transient (N = 20) are only as accurate as
-/// the complementarity: against Clarabel at 1e-12 they lie within 5.0e-8
-/// (shifted starts) and 4.6e-8 (cold starts) at `1e-13`, 9.9e-8 and 6.1e-7
-/// at `1e-12`, 2.3e-6 and 5.3e-6 at `1e-11` (2 % fewer iterations).
+/// `1e-10`. The cost is flat along weakly active input bounds, so without
+/// polishing the inputs of the saturated hover transient (N = 20) are only
+/// as accurate as the complementarity (2.3e-6 from Clarabel at 1e-12 with
+/// a gap of `1e-11`). In the closed loops every step ends on a polished
+/// point (zero complementarity): the inputs lie within 5.1e-8 of Clarabel
+/// at 1e-12, shifted or cold, at these settings and at `1e-8` alike.
 pub fn step_settings() -> Settings<f64> {
     Settings {
         tol_feas: 1e-10,

@@ -18,7 +18,12 @@
 //! linear-quadratic problem in the step, with the barrier diagonal
 //! `z_u / s_u + z_l / s_l` added to `Q_k` and `R`, solved by one backward
 //! Riccati recursion (factor) and two backward/forward passes (predictor,
-//! corrector). The initial point's system depends on the model only; its
+//! corrector). Once the complementarity is small, each iteration first
+//! tries the polished point: the bounds the iterate marks active held as
+//! equalities, the active set corrected by a few Newton steps (a
+//! primal-dual active-set iteration), kept only when it meets the stopping
+//! rules. From the shifted start of a receding-horizon step this usually
+//! ends the solve in one factorization. The initial point's system depends on the model only; its
 //! factor is kept between solves until [`Solver::model_mut`] is called.
 //! All blocks are fixed-size (`NX x NX`, `NU x NX`, `NU x NU`), so the
 //! compiler unrolls and vectorizes the kernels. Every product with `A`
@@ -153,11 +158,19 @@ pub struct Settings<T> {
     /// Smallest slack and multiplier of a present bound at the start of
     /// [`Solver::solve_shifted`].
     pub warm_start_floor: T,
+    /// Mean complementarity at or below which an iteration first tries
+    /// the polished point (the active bounds as equalities, see
+    /// [`Solver::solve`]); after a failed try the next waits until the
+    /// mean complementarity is 100 times lower. `0` turns polishing off.
+    pub polish_mu: T,
+    /// Most Newton steps (rounds, one factorization each) of one polish.
+    pub polish_rounds: usize,
 }
 
 impl<T: Float> Settings<T> {
     /// Double-precision defaults: residuals and gap at `1e-8`, at most 100
-    /// iterations.
+    /// iterations, polishing from mean complementarity `1e-2` with up to 5
+    /// rounds.
     pub fn new() -> Self {
         let f = T::from_f64;
         Settings {
@@ -169,6 +182,8 @@ impl<T: Float> Settings<T> {
             tol_infeas: f(1e-8),
             min_step: f(1e-10),
             warm_start_floor: f(1e-3),
+            polish_mu: f(1e-2),
+            polish_rounds: 5,
         }
     }
 

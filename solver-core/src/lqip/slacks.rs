@@ -28,6 +28,9 @@ pub(crate) struct Slacks<T, const N: usize, const H: usize> {
     /// [`Slacks::diagonal`]).
     isu: [[T; N]; H],
     isl: [[T; N]; H],
+    /// Active marks (1 or 0) of the upper and lower rows during a polish.
+    au: [[T; N]; H],
+    al: [[T; N]; H],
     /// 1 where the upper (lower) bound is present, else 0.
     mu: [T; N],
     ml: [T; N],
@@ -57,6 +60,8 @@ impl<T: Float, const N: usize, const H: usize> Slacks<T, N, H> {
         rl: [[T::ZERO; N]; H],
         isu: [[T::ZERO; N]; H],
         isl: [[T::ZERO; N]; H],
+        au: [[T::ZERO; N]; H],
+        al: [[T::ZERO; N]; H],
         mu: [T::ZERO; N],
         ml: [T::ZERO; N],
         ub: [T::ZERO; N],
@@ -265,6 +270,116 @@ impl<T: Float, const N: usize, const H: usize> Slacks<T, N, H> {
             }
         }
     }
+}
+
+impl<T: Float, const N: usize, const H: usize> Slacks<T, N, H> {
+    /// Starts a polish: the active rows are the present ones with `s < z`;
+    /// the iterate's slacks and multipliers are kept in the step arrays
+    /// for [`Slacks::polish_restore`].
+    pub fn polish_start(&mut self) {
+        for k in 0..H {
+            for i in 0..N {
+                self.au[k][i] = self.mu[i] * active(self.su[k][i], self.zu[k][i]);
+                self.al[k][i] = self.ml[i] * active(self.sl[k][i], self.zl[k][i]);
+            }
+        }
+        self.dsu = self.su;
+        self.dsl = self.sl;
+        self.dzu = self.zu;
+        self.dzl = self.zl;
+    }
+
+    /// Diagonal `d` and linear term `g` of the polishing step at `v`:
+    /// `rho` on the active rows, whose linear term pulls `v` onto the
+    /// bound, zero elsewhere; `rd` is the dual residual with the current
+    /// multipliers, which `g` leaves out.
+    pub fn polish_terms(
+        &self,
+        v: &[[T; N]; H],
+        rd: &[[T; N]; H],
+        rho: T,
+        d: &mut [[T; N]; H],
+        g: &mut [[T; N]; H],
+    ) {
+        for k in 0..H {
+            for i in 0..N {
+                let (au, al) = (self.au[k][i], self.al[k][i]);
+                d[k][i] = rho * (au + al);
+                g[k][i] = rd[k][i] - (self.zu[k][i] - self.zl[k][i])
+                    + rho * (au * (v[k][i] - self.ub[i]) + al * (v[k][i] - self.lb[i]));
+            }
+        }
+    }
+
+    /// The polished point's slacks at `v`: zero on the active rows,
+    /// `max(h - Gv, 0)` on the other present rows; all multipliers zero.
+    pub fn polish_point(&mut self, v: &[[T; N]; H]) {
+        for k in 0..H {
+            for i in 0..N {
+                let su = (self.ub[i] - v[k][i]).max(T::ZERO);
+                let sl = (v[k][i] - self.lb[i]).max(T::ZERO);
+                // absent rows keep s = 1
+                self.su[k][i] = (self.mu[i] - self.au[k][i]) * su + T::ONE - self.mu[i];
+                self.sl[k][i] = (self.ml[i] - self.al[k][i]) * sl + T::ONE - self.ml[i];
+                self.zu[k][i] = T::ZERO;
+                self.zl[k][i] = T::ZERO;
+            }
+        }
+    }
+
+    /// Multipliers of the polished point's active rows from its dual
+    /// residual `rd` without bound multipliers, clipped at zero, and the
+    /// active set of the next polish: an active row stays active while its
+    /// multiplier is positive, an inactive one becomes active when `v`
+    /// violates it. True when the active set changed.
+    pub fn polish_multipliers(&mut self, v: &[[T; N]; H], rd: &[[T; N]; H]) -> bool {
+        let mut changed = false;
+        for k in 0..H {
+            for i in 0..N {
+                let (au, al) = (self.au[k][i], self.al[k][i]);
+                let zu = -rd[k][i];
+                let zl = rd[k][i];
+                self.zu[k][i] = au * zu.max(T::ZERO);
+                self.zl[k][i] = al * zl.max(T::ZERO);
+                let next_u = self.mu[i]
+                    * mark(if au > T::ZERO {
+                        zu > T::ZERO
+                    } else {
+                        v[k][i] > self.ub[i]
+                    });
+                let next_l = self.ml[i]
+                    * mark(if al > T::ZERO {
+                        zl > T::ZERO
+                    } else {
+                        v[k][i] < self.lb[i]
+                    });
+                changed |= next_u != au || next_l != al;
+                self.au[k][i] = next_u;
+                self.al[k][i] = next_l;
+            }
+        }
+        changed
+    }
+
+    /// Restores the slacks and multipliers kept by [`Slacks::polish_start`].
+    pub fn polish_restore(&mut self) {
+        self.su = self.dsu;
+        self.sl = self.dsl;
+        self.zu = self.dzu;
+        self.zl = self.dzl;
+    }
+}
+
+/// 1 for `true`, 0 for `false`.
+#[inline(always)]
+fn mark<T: Float>(b: bool) -> T {
+    if b { T::ONE } else { T::ZERO }
+}
+
+/// 1 when a slack is below its multiplier (the row is active), else 0.
+#[inline(always)]
+fn active<T: Float>(s: T, z: T) -> T {
+    if s < z { T::ONE } else { T::ZERO }
 }
 
 /// Shift of a raw initial vector with smallest entry `min`: none when

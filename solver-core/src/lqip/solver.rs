@@ -8,7 +8,7 @@ use crate::float::Float;
 
 /// The solver of one model with `H` stages (`H = N - 1` inputs), holding
 /// the runtime data, the iterate and all workspace in fixed-size arrays
-/// (usable in a `static`; about `(2 NX^2 + 2 NU NX + 2 NU^2 + 24 NX + 22 NU) H`
+/// (usable in a `static`; about `(2 NX^2 + 2 NU NX + 2 NU^2 + 28 NX + 25 NU) H`
 /// scalars). `D` forms the products with `A` and `B` ([`Dense`] from the
 /// model's arrays, or a generated implementation for a fixed model).
 #[derive(Clone, Debug)]
@@ -45,6 +45,10 @@ pub struct Solver<T, const NX: usize, const NU: usize, const H: usize, D = Dense
     sx: [[T; NX]; H],
     su: [[T; NU]; H],
     sl: [[T; NX]; H],
+    /// The iterate while a polish runs.
+    kept_x: [[T; NX]; H],
+    kept_u: [[T; NU]; H],
+    kept_lam: [[T; NX]; H],
 }
 
 /// Norms of the residual terms at one iterate.
@@ -108,6 +112,9 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize, D: Dynamics<T, 
             sx: [[T::ZERO; NX]; H],
             su: [[T::ZERO; NU]; H],
             sl: [[T::ZERO; NX]; H],
+            kept_x: [[T::ZERO; NX]; H],
+            kept_u: [[T::ZERO; NU]; H],
+            kept_lam: [[T::ZERO; NX]; H],
         }
     }
 
@@ -221,6 +228,7 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize, D: Dynamics<T, 
                 s.tol_infeas,
                 s.min_step,
                 s.warm_start_floor,
+                s.polish_mu,
             ]
             .iter()
             .all(|t| t.is_finite() && !(*t < T::ZERO))
@@ -232,6 +240,16 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize, D: Dynamics<T, 
     /// problem with `1/2 |s|^2` added for every bound row, its slacks and
     /// multipliers shifted into the positive orthant. Every iteration
     /// factors one Riccati recursion and solves it twice.
+    ///
+    /// From the first iterate whose mean complementarity is at most
+    /// [`Settings::polish_mu`] on, an iteration first tries the polished
+    /// point: the active bounds (`s < z`) held as equalities, the others
+    /// dropped, found by up to [`Settings::polish_rounds`] Newton steps
+    /// that move bounds with a negative multiplier out of the active set
+    /// and violated ones into it (each counted as an iteration). The
+    /// polished point is returned only when it meets the stopping rules
+    /// below; else the iterate is restored, and the next try waits for a
+    /// 100 times lower complementarity.
     ///
     /// Stops [`Status::Solved`] when the primal residual relative to
     /// `max(1, |b|, |bounds|, |x|, |u|)` and the dual residual relative to
@@ -304,35 +322,34 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize, D: Dynamics<T, 
             .max(norm_inf(&self.c))
             .max(norm_inf_vec(&self.ax0));
         let q_norm = norm_inf(&self.q_lin).max(norm_inf(&self.r_lin));
+        let mut polish_below = st.polish_mu;
+        // factorizations of failed polishes, counted as iterations
+        let mut factored = 0;
         for iteration in 0..=st.max_iter {
-            let r = self.residuals(data_norm, q_norm);
-            let (gap_x, hz_x, s_x) = self.xs.measures();
-            let (gap_u, hz_u, s_u) = self.us.measures();
-            let gap = gap_x + gap_u;
-            let primal_scale = r.primal_scale.max(s_x).max(s_u);
-            let res_primal = r.primal / primal_scale;
-            let res_dual = r.dual / r.dual_scale;
-            info = Info {
-                status: Status::MaxIterations,
-                iterations: iteration,
-                objective: r.objective,
-                res_primal,
-                res_dual,
-                gap,
+            let (measured, r, hz) = self.measure(data_norm, q_norm, iteration + factored);
+            info = measured;
+            if info.status != Status::MaxIterations {
+                return info;
+            }
+            let gap = info.gap;
+            let mu = if m > 0 {
+                gap / T::from_usize(m)
+            } else {
+                T::ZERO
             };
-            if !(res_primal.is_finite() && res_dual.is_finite() && gap.is_finite()) {
-                info.status = Status::NumericalError;
-                return info;
+            let taken = iteration + factored;
+            if m > 0 && mu <= polish_below && taken < st.max_iter {
+                let budget = st.polish_rounds.min(st.max_iter - taken);
+                let (polished, rounds) = self.polish(data_norm, q_norm, taken, budget);
+                if let Some(polished) = polished {
+                    return polished;
+                }
+                factored += rounds;
+                info.iterations = iteration + factored;
+                polish_below = mu * T::from_f64(1e-2);
             }
-            let primal_ok = res_primal <= st.tol_feas;
-            if primal_ok
-                && res_dual <= st.tol_feas
-                && (gap <= st.tol_gap_abs || gap <= st.tol_gap_rel * T::ONE.max(r.objective.abs()))
-            {
-                info.status = Status::Solved;
-                return info;
-            }
-            let certificate = r.b_nu + hz_x + hz_u;
+            let primal_ok = info.res_primal <= st.tol_feas;
+            let certificate = r.b_nu + hz;
             if !primal_ok
                 && certificate < T::ZERO
                 && r.multiplier_terms <= st.tol_infeas * (-certificate)
@@ -340,14 +357,9 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize, D: Dynamics<T, 
                 info.status = Status::PrimalInfeasible;
                 return info;
             }
-            if iteration == st.max_iter {
+            if iteration + factored >= st.max_iter {
                 return info;
             }
-            let mu = if m > 0 {
-                gap / T::from_usize(m)
-            } else {
-                T::ZERO
-            };
             self.xs.diagonal(&mut self.dx);
             self.us.diagonal(&mut self.du);
             if !self
@@ -381,6 +393,115 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize, D: Dynamics<T, 
             self.take_step(alpha);
         }
         info
+    }
+
+    /// Residuals and measures of the current iterate: `Solved` when the
+    /// stopping rules of [`Solver::solve`] hold, `NumericalError` on a
+    /// non-finite measure, else `MaxIterations`; with the residual norms
+    /// and the bound part of `h'z`.
+    fn measure(&mut self, data_norm: T, q_norm: T, iteration: usize) -> (Info<T>, Residuals<T>, T) {
+        let st = self.settings;
+        let r = self.residuals(data_norm, q_norm);
+        let (gap_x, hz_x, s_x) = self.xs.measures();
+        let (gap_u, hz_u, s_u) = self.us.measures();
+        let gap = gap_x + gap_u;
+        let primal_scale = r.primal_scale.max(s_x).max(s_u);
+        let res_primal = r.primal / primal_scale;
+        let res_dual = r.dual / r.dual_scale;
+        let mut info = Info {
+            status: Status::MaxIterations,
+            iterations: iteration,
+            objective: r.objective,
+            res_primal,
+            res_dual,
+            gap,
+        };
+        if !(res_primal.is_finite() && res_dual.is_finite() && gap.is_finite()) {
+            info.status = Status::NumericalError;
+        } else if res_primal <= st.tol_feas
+            && res_dual <= st.tol_feas
+            && (gap <= st.tol_gap_abs || gap <= st.tol_gap_rel * T::ONE.max(r.objective.abs()))
+        {
+            info.status = Status::Solved;
+        }
+        (info, r, hz_x + hz_u)
+    }
+
+    /// Tries the solution of the equality-constrained problem whose
+    /// active bounds hold as equalities, starting from the active set
+    /// `s < z` of the iterate: each round is one Newton step with the
+    /// active rows penalized by `rho = 100 / tol_feas`, the slacks of the
+    /// active rows and the multipliers of the others set to zero, and the
+    /// active multipliers taken from the dual residual (clipped at zero).
+    /// A round that does not meet the stopping rules updates the active
+    /// set (rows with a negative multiplier leave it, violated rows enter
+    /// it) and the next round starts from its point, at most `budget`
+    /// rounds. Returns the solved point, or
+    /// restores the iterate and its residuals; and the rounds taken.
+    fn polish(
+        &mut self,
+        data_norm: T,
+        q_norm: T,
+        iteration: usize,
+        budget: usize,
+    ) -> (Option<Info<T>>, usize) {
+        let rho = T::from_f64(100.0) / self.settings.tol_feas.max(T::EPSILON);
+        self.kept_x = self.x;
+        self.kept_u = self.u;
+        self.kept_lam = self.lam;
+        self.xs.polish_start();
+        self.us.polish_start();
+        let mut rounds = 0;
+        for round in 1..=budget {
+            rounds = round;
+            self.xs
+                .polish_terms(&self.x, &self.rdx, rho, &mut self.dx, &mut self.gx);
+            self.us
+                .polish_terms(&self.u, &self.rdu, rho, &mut self.du, &mut self.gu);
+            if !self
+                .kkt
+                .factor(&self.model, &self.dynamics, &self.dx, &self.du)
+            {
+                break;
+            }
+            self.kkt.set_residual(&self.e);
+            self.kkt.solve(
+                &self.model,
+                &self.dynamics,
+                &self.weights,
+                &self.dx,
+                &self.e,
+                &self.gx,
+                &self.gu,
+                &mut self.sx,
+                &mut self.su,
+                &mut self.sl,
+            );
+            add_to(&mut self.x, &self.sx);
+            add_to(&mut self.u, &self.su);
+            add_to(&mut self.lam, &self.sl);
+            self.xs.polish_point(&self.x);
+            self.us.polish_point(&self.u);
+            // the dual residual without bound multipliers gives the active ones
+            self.residuals(data_norm, q_norm);
+            let changed_x = self.xs.polish_multipliers(&self.x, &self.rdx);
+            let changed_u = self.us.polish_multipliers(&self.u, &self.rdu);
+            let (mut info, _, _) = self.measure(data_norm, q_norm, iteration);
+            if info.status == Status::Solved {
+                info.iterations = iteration + round;
+                return (Some(info), round);
+            }
+            if !(changed_x || changed_u) {
+                break;
+            }
+        }
+        self.x = self.kept_x;
+        self.u = self.kept_u;
+        self.lam = self.kept_lam;
+        self.xs.polish_restore();
+        self.us.polish_restore();
+        self.residuals(data_norm, q_norm);
+        (None, rounds)
     }
 
     /// The equality-constrained least-squares start.
@@ -567,6 +688,15 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize, D: Dynamics<T, 
         }
         self.xs.update(alpha);
         self.us.update(alpha);
+    }
+}
+
+/// `y += x`.
+fn add_to<T: Float, const N: usize, const H: usize>(y: &mut [[T; N]; H], x: &[[T; N]; H]) {
+    for (yr, xr) in y.iter_mut().zip(x) {
+        for (a, b) in yr.iter_mut().zip(xr) {
+            *a += *b;
+        }
     }
 }
 
