@@ -400,17 +400,61 @@ impl<F: Float> Ctx<'_, '_, F> {
                 *x = fr;
             }
         }
-        for ((&r, &c), &val) in self.st.a_rows.iter().zip(self.st.a_cols).zip(e.a.iter()) {
-            // row c is zero before start(c) >= start(r)
-            let start = self.pattern.start(c);
-            let (Some(dst), Some(src)) = (
-                dv.get_mut(r * w + start..(r + 1) * w),
-                v.get(c * w + start..(c + 1) * w),
-            ) else {
+        // Row c is zero before start(c) >= start(r). Up to four consecutive
+        // entries of one row go through one pass, in their order: the sums
+        // start at zero, so they are never -0, and adding the zeros of the
+        // rows that start later changes no bit.
+        let (rows, cols, vals) = (self.st.a_rows, self.st.a_cols, &*e.a);
+        let mut k = 0;
+        while let Some(&r) = rows.get(k) {
+            let m = rows
+                .get(k..)
+                .unwrap_or(&[])
+                .iter()
+                .take(4)
+                .take_while(|&&x| x == r)
+                .count();
+            let (Some(cs), Some(vs)) = (cols.get(k..k + m), vals.get(k..k + m)) else {
                 return Err(DiscretizeError::Length);
             };
-            for (d, &x) in dst.iter_mut().zip(src) {
-                *d += val * x;
+            k += m;
+            let start = cs.iter().map(|&c| self.pattern.start(c)).min().unwrap_or(1);
+            let src = |c: usize| {
+                v.get(c * w + start..(c + 1) * w)
+                    .ok_or(DiscretizeError::Length)
+            };
+            let dst = dv
+                .get_mut(r * w + start..(r + 1) * w)
+                .ok_or(DiscretizeError::Length)?;
+            match (cs, vs) {
+                (&[c0], &[a0]) => {
+                    for (d, &x0) in dst.iter_mut().zip(src(c0)?) {
+                        *d += a0 * x0;
+                    }
+                }
+                (&[c0, c1], &[a0, a1]) => {
+                    for ((d, &x0), &x1) in dst.iter_mut().zip(src(c0)?).zip(src(c1)?) {
+                        *d = *d + a0 * x0 + a1 * x1;
+                    }
+                }
+                (&[c0, c1, c2], &[a0, a1, a2]) => {
+                    let it = dst.iter_mut().zip(src(c0)?).zip(src(c1)?).zip(src(c2)?);
+                    for (((d, &x0), &x1), &x2) in it {
+                        *d = *d + a0 * x0 + a1 * x1 + a2 * x2;
+                    }
+                }
+                (&[c0, c1, c2, c3], &[a0, a1, a2, a3]) => {
+                    let it = dst
+                        .iter_mut()
+                        .zip(src(c0)?)
+                        .zip(src(c1)?)
+                        .zip(src(c2)?)
+                        .zip(src(c3)?);
+                    for ((((d, &x0), &x1), &x2), &x3) in it {
+                        *d = *d + a0 * x0 + a1 * x1 + a2 * x2 + a3 * x3;
+                    }
+                }
+                _ => return Err(DiscretizeError::Length),
             }
         }
         for ((&r, &c), &val) in self.st.b_rows.iter().zip(self.st.b_cols).zip(e.b.iter()) {
@@ -622,8 +666,9 @@ mod tests {
     fn skipping_the_zero_columns_changes_no_bit() {
         // rows 0 to 2 reach state 0 (themselves or through A), rows 3 to
         // 5 only states 3 to 5
-        let a_rows = [0, 0, 1, 2, 2, 3, 4, 5];
-        let a_cols = [3, 4, 0, 2, 1, 3, 5, 3];
+        // (row 2 has five consecutive entries, row 4 three)
+        let a_rows = [0, 0, 1, 2, 2, 2, 2, 2, 3, 4, 4, 4, 5];
+        let a_cols = [3, 4, 0, 2, 1, 0, 5, 4, 3, 5, 3, 4, 3];
         let b_rows = [3, 5, 1];
         let b_cols = [0, 1, 1];
         let st = Structure {
