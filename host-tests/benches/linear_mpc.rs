@@ -10,14 +10,15 @@
 //! runs, and the table gives the median, 99th percentile and maximum over
 //! the 200 steps (the peers: median of 5 runs). The Riccati solver starts
 //! each step from the last solution shifted one stage (`solve_shifted`;
-//! the rows "cold starts" solve from its own initial point); the conic
-//! crate and Clarabel start from their own points.
+//! the rows "cold starts" solve from its own initial point) and polishes
+//! (the rows "no polishing": `polish_mu = 0`, interior-point iterations
+//! only); the conic crate and Clarabel start from their own points.
 //!
 //! ```text
 //! cargo bench -p host-tests --bench linear_mpc [-- [--riccati-only] [--horizon N]]
 //! cargo bench -p host-tests --bench linear_mpc -- --callgrind [fig8v|fig8|hover]
 //!     [--no-equilibrate] [--no-refine] [--tol-1e-8]
-//!     [--riccati [--floor F] | --riccati-cold] [--gap G]
+//!     [--riccati [--floor F] | --riccati-cold] [--gap G] [--no-polish]
 //! ```
 //!
 //! The `--callgrind` mode runs one closed loop of the generated crate at the
@@ -54,16 +55,37 @@ fn row(solver: &str, horizon: usize, tol: &str, l: &TimedLoop) {
     );
 }
 
-fn riccati(horizon: usize, settings: &Settings<f64>) -> Box<dyn StepSolver> {
+/// The Riccati solver's settings with the gap and feasibility tolerances
+/// of `settings`.
+fn riccati_settings(settings: &Settings<f64>) -> solver_core::lqip::Settings<f64> {
     let mut lq = riccati::step_settings();
     lq.tol_feas = settings.tol_feas;
     lq.tol_gap_abs = settings.tol_gap_abs;
     lq.tol_gap_rel = settings.tol_gap_rel;
-    match horizon {
-        10 => Box::new(RiccatiStep::<9>::with_settings(lq)),
-        20 => Box::new(GeneratedRiccatiStep::with_settings(lq)),
-        _ => Box::new(RiccatiStep::<29>::with_settings(lq)),
+    lq
+}
+
+/// The Riccati solver of the horizon (the generated crate at N = 20),
+/// shifted or cold starts.
+fn riccati_step(
+    horizon: usize,
+    lq: solver_core::lqip::Settings<f64>,
+    cold: bool,
+) -> Box<dyn StepSolver> {
+    match (horizon, cold) {
+        (10, false) => Box::new(RiccatiStep::<9>::with_settings(lq)),
+        (10, true) => Box::new(RiccatiStep::<9>::with_settings(lq).cold()),
+        (20, false) => Box::new(GeneratedRiccatiStep::with_settings(lq)),
+        (20, true) => Box::new(GeneratedRiccatiStep::with_settings(lq).cold()),
+        (_, false) => Box::new(RiccatiStep::<29>::with_settings(lq)),
+        (_, true) => Box::new(RiccatiStep::<29>::with_settings(lq).cold()),
     }
+}
+
+/// Polishing off ([`solver_core::lqip::Settings::polish_mu`] = 0).
+fn unpolished(mut lq: solver_core::lqip::Settings<f64>) -> solver_core::lqip::Settings<f64> {
+    lq.polish_mu = 0.0;
+    lq
 }
 
 fn ours(horizon: usize, settings: Settings<f64>) -> Box<dyn StepSolver> {
@@ -114,6 +136,9 @@ fn main() {
         if let Some(v) = value("--gap") {
             lq.tol_gap_abs = v;
             lq.tol_gap_rel = v;
+        }
+        if args.iter().any(|a| a == "--no-polish") {
+            lq = unpolished(lq);
         }
         let mut s: Box<dyn StepSolver> = if args.iter().any(|a| a == "--riccati-cold") {
             Box::new(GeneratedRiccatiStep::with_settings(lq).cold())
@@ -174,31 +199,31 @@ fn main() {
         }
         for scenario in Scenario::ALL {
             for (tol, settings) in &tolerances {
-                let mut r = riccati(horizon, settings);
-                let l = timed(r.as_mut(), scenario, RUNS);
                 let name = if horizon == 20 {
                     "Riccati (generated crate)"
                 } else {
                     "Riccati (lqip runtime)"
                 };
-                row(name, horizon, tol, &l);
-                if *tol == "1e-10" {
-                    // the per-step settings of the tests: gap 1e-13, residuals 1e-10
-                    let per_step = riccati::step_settings();
-                    let mut r: Box<dyn StepSolver> = match horizon {
-                        10 => Box::new(RiccatiStep::<9>::with_settings(per_step)),
-                        20 => Box::new(GeneratedRiccatiStep::with_settings(per_step)),
-                        _ => Box::new(RiccatiStep::<29>::with_settings(per_step)),
-                    };
+                let lq = riccati_settings(settings);
+                // the per-step settings of the tests: gap 1e-13, residuals 1e-10
+                let per_step = riccati::step_settings();
+                let mut rows = vec![(name.to_string(), *tol, lq, false)];
+                if *tol == "1e-8" {
+                    rows.push((format!("{name}, no polishing"), *tol, unpolished(lq), false));
+                } else {
+                    rows.push((name.to_string(), "gap 1e-13", per_step, false));
+                    rows.push((
+                        format!("{name}, no polishing"),
+                        "gap 1e-13",
+                        unpolished(per_step),
+                        false,
+                    ));
+                    rows.push((format!("{name}, cold starts"), "gap 1e-13", per_step, true));
+                }
+                for (label, tol, lq, cold) in rows {
+                    let mut r = riccati_step(horizon, lq, cold);
                     let l = timed(r.as_mut(), scenario, RUNS);
-                    row(name, horizon, "gap 1e-13", &l);
-                    let mut r: Box<dyn StepSolver> = match horizon {
-                        10 => Box::new(RiccatiStep::<9>::with_settings(per_step).cold()),
-                        20 => Box::new(GeneratedRiccatiStep::with_settings(per_step).cold()),
-                        _ => Box::new(RiccatiStep::<29>::with_settings(per_step).cold()),
-                    };
-                    let l = timed(r.as_mut(), scenario, RUNS);
-                    row(&format!("{name}, cold starts"), horizon, "gap 1e-13", &l);
+                    row(&label, horizon, tol, &l);
                 }
                 if only_riccati {
                     continue;

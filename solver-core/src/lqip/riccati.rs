@@ -171,7 +171,44 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize> Riccati<T, NX, 
         if let Some(d) = dx.last() {
             add_diag(last, d);
         }
-        for k in (0..H).rev() {
+        self.factor_stages(model, dynamics, dx, du, H - 1)
+    }
+
+    /// As [`Riccati::factor`] after a change of the diagonals `dx` at
+    /// indices up to `changed_x` and `du` up to `changed_u` only (`None`:
+    /// unchanged): the stages above keep their factor.
+    pub fn refactor<D: Dynamics<T, NX, NU>>(
+        &mut self,
+        model: &Model<T, NX, NU>,
+        dynamics: &D,
+        dx: &[[T; NX]; H],
+        du: &[[T; NU]; H],
+        changed_x: Option<usize>,
+        changed_u: Option<usize>,
+    ) -> bool {
+        // dx[j] enters P_{j+1}, formed by stage j + 1; du[j] enters stage j
+        let top = match (changed_x.map(|a| a + 1), changed_u) {
+            (None, None) => return true,
+            (a, b) => a.max(b).unwrap_or(0),
+        };
+        if top >= H {
+            return self.factor(model, dynamics, dx, du);
+        }
+        self.factor_stages(model, dynamics, dx, du, top)
+    }
+
+    /// The backward recursion from stage `top` (whose `P_{top+1}` is
+    /// current) down to stage 0.
+    fn factor_stages<D: Dynamics<T, NX, NU>>(
+        &mut self,
+        model: &Model<T, NX, NU>,
+        dynamics: &D,
+        dx: &[[T; NX]; H],
+        du: &[[T; NU]; H],
+        top: usize,
+    ) -> bool {
+        let top = top.min(H.saturating_sub(1));
+        for k in (0..=top).rev() {
             let p = &self.p[k];
             // B'P, then Quu = R + D^u + (B'P)B = L L'
             let mut bp = dynamics.bt_m(p);

@@ -328,12 +328,13 @@ impl<T: Float, const N: usize, const H: usize> Slacks<T, N, H> {
     }
 
     /// Multipliers of the polished point's active rows from its dual
-    /// residual `rd` without bound multipliers, clipped at zero, and the
+    /// residual `rd` without bound multipliers, clipped at zero and added
+    /// to `rd`, and the
     /// active set of the next polish: an active row stays active while its
     /// multiplier is positive, an inactive one becomes active when `v`
-    /// violates it. True when the active set changed.
-    pub fn polish_multipliers(&mut self, v: &[[T; N]; H], rd: &[[T; N]; H]) -> bool {
-        let mut changed = false;
+    /// violates it. Returns the last stage whose active set changed.
+    pub fn polish_multipliers(&mut self, v: &[[T; N]; H], rd: &mut [[T; N]; H]) -> Option<usize> {
+        let mut changed = None;
         for k in 0..H {
             for i in 0..N {
                 let (au, al) = (self.au[k][i], self.al[k][i]);
@@ -341,6 +342,7 @@ impl<T: Float, const N: usize, const H: usize> Slacks<T, N, H> {
                 let zl = rd[k][i];
                 self.zu[k][i] = au * zu.max(T::ZERO);
                 self.zl[k][i] = al * zl.max(T::ZERO);
+                rd[k][i] += self.zu[k][i] - self.zl[k][i];
                 let next_u = self.mu[i]
                     * mark(if au > T::ZERO {
                         zu > T::ZERO
@@ -353,7 +355,9 @@ impl<T: Float, const N: usize, const H: usize> Slacks<T, N, H> {
                     } else {
                         v[k][i] < self.lb[i]
                     });
-                changed |= next_u != au || next_l != al;
+                if next_u != au || next_l != al {
+                    changed = Some(k);
+                }
                 self.au[k][i] = next_u;
                 self.al[k][i] = next_l;
             }

@@ -57,6 +57,8 @@ struct Residuals<T> {
     primal_scale: T,
     dual: T,
     dual_scale: T,
+    /// `max(1, |q|, |Px|)`, the dual scale without the multiplier terms.
+    dual_scale_px: T,
     /// `|A_eq'nu + G'z|` (the dual residual without `Px + q`).
     multiplier_terms: T,
     /// `b'nu` with `nu = -lambda` (dynamics rows written `x_{k+1} - A x_k
@@ -400,8 +402,14 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize, D: Dynamics<T, 
     /// non-finite measure, else `MaxIterations`; with the residual norms
     /// and the bound part of `h'z`.
     fn measure(&mut self, data_norm: T, q_norm: T, iteration: usize) -> (Info<T>, Residuals<T>, T) {
-        let st = self.settings;
         let r = self.residuals(data_norm, q_norm);
+        self.judge(r, iteration)
+    }
+
+    /// [`Solver::measure`] for the residual norms `r` of the current
+    /// iterate.
+    fn judge(&self, r: Residuals<T>, iteration: usize) -> (Info<T>, Residuals<T>, T) {
+        let st = self.settings;
         let (gap_x, hz_x, s_x) = self.xs.measures();
         let (gap_u, hz_u, s_u) = self.us.measures();
         let gap = gap_x + gap_u;
@@ -432,7 +440,8 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize, D: Dynamics<T, 
     /// `s < z` of the iterate: each round is one Newton step with the
     /// active rows penalized by `rho = 100 / tol_feas`, the slacks of the
     /// active rows and the multipliers of the others set to zero, and the
-    /// active multipliers taken from the dual residual (clipped at zero).
+    /// active multipliers taken from the dual residual (clipped at zero);
+    /// the dual residual is measured against `max(1, |q|, |Px|)`.
     /// A round that does not meet the stopping rules updates the active
     /// set (rows with a negative multiplier leave it, violated rows enter
     /// it) and the next round starts from its point, at most `budget`
@@ -452,16 +461,28 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize, D: Dynamics<T, 
         self.xs.polish_start();
         self.us.polish_start();
         let mut rounds = 0;
+        // the stages whose active set changed in the last round
+        let mut changed = (None, None);
         for round in 1..=budget {
             rounds = round;
             self.xs
                 .polish_terms(&self.x, &self.rdx, rho, &mut self.dx, &mut self.gx);
             self.us
                 .polish_terms(&self.u, &self.rdu, rho, &mut self.du, &mut self.gu);
-            if !self
-                .kkt
-                .factor(&self.model, &self.dynamics, &self.dx, &self.du)
-            {
+            let factored = if round == 1 {
+                self.kkt
+                    .factor(&self.model, &self.dynamics, &self.dx, &self.du)
+            } else {
+                self.kkt.refactor(
+                    &self.model,
+                    &self.dynamics,
+                    &self.dx,
+                    &self.du,
+                    changed.0,
+                    changed.1,
+                )
+            };
+            if !factored {
                 break;
             }
             self.kkt.set_residual(&self.e);
@@ -482,16 +503,22 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize, D: Dynamics<T, 
             add_to(&mut self.lam, &self.sl);
             self.xs.polish_point(&self.x);
             self.us.polish_point(&self.u);
-            // the dual residual without bound multipliers gives the active ones
-            self.residuals(data_norm, q_norm);
-            let changed_x = self.xs.polish_multipliers(&self.x, &self.rdx);
-            let changed_u = self.us.polish_multipliers(&self.u, &self.rdu);
-            let (mut info, _, _) = self.measure(data_norm, q_norm, iteration);
+            // the dual residual without bound multipliers gives the active
+            // ones, which it then takes in
+            let mut r = self.residuals(data_norm, q_norm);
+            changed = (
+                self.xs.polish_multipliers(&self.x, &mut self.rdx),
+                self.us.polish_multipliers(&self.u, &mut self.rdu),
+            );
+            r.dual = norm_inf(&self.rdx).max(norm_inf(&self.rdu));
+            // the multiplier terms left out of the scale: a stricter test
+            r.dual_scale = r.dual_scale_px;
+            let (mut info, _, _) = self.judge(r, iteration);
             if info.status == Status::Solved {
                 info.iterations = iteration + round;
                 return (Some(info), round);
             }
-            if !(changed_x || changed_u) {
+            if changed == (None, None) {
                 break;
             }
         }
@@ -631,15 +658,13 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize, D: Dynamics<T, 
             obj_u.add_product(&self.u[k], &self.r_lin[k], T::ONE);
         }
         let primal_scale = data_norm.max(norm_inf(&self.x)).max(norm_inf(&self.u));
+        let dual_scale_px = T::ONE.max(q_norm).max(px_x.finish()).max(px_u.finish());
         Residuals {
             primal,
             primal_scale,
             dual: norm_inf(&self.rdx).max(norm_inf(&self.rdu)),
-            dual_scale: T::ONE
-                .max(q_norm)
-                .max(px_x.finish())
-                .max(px_u.finish())
-                .max(multiplier_terms),
+            dual_scale: dual_scale_px.max(multiplier_terms),
+            dual_scale_px,
             multiplier_terms,
             b_nu: b_nu.total(),
             objective: obj_x.total() + obj_u.total(),
