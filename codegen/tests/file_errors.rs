@@ -136,24 +136,31 @@ fn the_quadrotor_problem_checks() {
 }
 
 #[test]
-fn equilibration_setting_is_a_flag() {
+fn solver_switches_are_flags() {
     let dynamics = "dynamics { d/dt p = v; d/dt v = a; }\n";
-    let ok = BASE.replace(
-        "settings { nodes: 5 }",
-        "settings { nodes: 5, equilibration: false }",
-    );
-    let spec = parse_str(&format!("{ok}{dynamics}"), "demo.traj").expect("valid file");
-    assert!(!spec.settings.equilibration);
-    let spec = parse_str(&format!("{BASE}{dynamics}"), "demo.traj").expect("valid file");
-    assert!(spec.settings.equilibration, "on by default");
-    let bad = BASE.replace(
-        "settings { nodes: 5 }",
-        "settings { nodes: 5, equilibration: 0 }",
-    );
-    let err = parse_str(&format!("{bad}{dynamics}"), "demo.traj").expect_err("not a flag");
-    let d = &err.diagnostics.0[0];
-    assert_eq!(d.line_col(), (2, 37));
-    assert_eq!(d.message, "expected `true` or `false`");
+    type Get = fn(&codegen::problem::spec::Settings) -> bool;
+    let switches: [(&str, Get); 2] = [
+        ("equilibration", |s| s.equilibration),
+        ("refinement", |s| s.refinement),
+    ];
+    for (key, get) in switches {
+        let ok = BASE.replace(
+            "settings { nodes: 5 }",
+            &format!("settings {{ nodes: 5, {key}: false }}"),
+        );
+        let spec = parse_str(&format!("{ok}{dynamics}"), "demo.traj").expect("valid file");
+        assert!(!get(&spec.settings), "{key}: false");
+        let spec = parse_str(&format!("{BASE}{dynamics}"), "demo.traj").expect("valid file");
+        assert!(get(&spec.settings), "{key} is on by default");
+        let bad = BASE.replace(
+            "settings { nodes: 5 }",
+            &format!("settings {{ nodes: 5, {key}: 0 }}"),
+        );
+        let err = parse_str(&format!("{bad}{dynamics}"), "demo.traj").expect_err("not a flag");
+        let d = &err.diagnostics.0[0];
+        assert_eq!(d.line_col(), (2, 24 + key.len()), "{key}");
+        assert_eq!(d.message, "expected `true` or `false`");
+    }
 }
 
 #[test]

@@ -679,8 +679,10 @@ fn run_case(c: &Crate, case: &str, part: &Part, failures: &mut Vec<String>) -> V
     if (code == Some(0)) != (solved && field(&out, "stack_exhausted") == Some("false")) {
         failures.push(format!("{what}: exit status {code:?} with status {status}"));
     }
-    if c.kind != Kind::Scvx && c.scalar == "f64" && !solved {
-        failures.push(format!("{what}: double-precision solve ends {status}"));
+    // every double-precision solve and every SCvx variant must succeed (a
+    // conic crate's f32 variant may end AlmostSolved)
+    if (c.scalar == "f64" || c.kind == Kind::Scvx) && !solved {
+        failures.push(format!("{what}: the solve ends {status}"));
     }
     let counts_text = fs::read_to_string(&counts).unwrap_or_default();
     let regions: Vec<u64> = counts_text

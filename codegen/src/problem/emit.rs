@@ -1013,6 +1013,7 @@ pub fn model_tokens_with(model: &Model, real: Real) -> TokenStream {
     .map(lit);
     let [w0, w1, w2, w3, w4, w5, w6, w7, w8, w9] = w;
     let equilibration = st.equilibration;
+    let refinement_on = st.refinement;
     let optional = |v: Option<f64>| match v {
         Some(t) => {
             let t = lit(t);
@@ -1100,6 +1101,10 @@ pub fn model_tokens_with(model: &Model, real: Real) -> TokenStream {
             pub max_weight_scaling: Real,
             /// Ruiz equilibration of the conic subproblems.
             pub equilibration: bool,
+            /// Iterative refinement of the Newton solves in the conic
+            /// subproblems (double precision; single precision always
+            /// refines).
+            pub refinement: bool,
             /// Relative and absolute tolerance of the iterative refinement
             /// of each Newton solve in the conic subproblems (`None`: the
             /// conic solver's default).
@@ -1115,7 +1120,8 @@ pub fn model_tokens_with(model: &Model, real: Real) -> TokenStream {
             trust_region_weight: #w0, virtual_control_weight: #w1, virtual_buffer_weight: #w2,
             cost_weight: #w3, tol_trust_region: #w4, tol_virtual_control: #w5, tol_virtual_buffer: #w6,
             ctcs_tolerance: #w7, trust_region_factor: #w8, max_weight_scaling: #w9,
-            equilibration: #equilibration, refinement_tolerance: #refinement,
+            equilibration: #equilibration, refinement: #refinement_on,
+            refinement_tolerance: #refinement,
             subproblem_tolerance: #subproblem,
         };
 

@@ -120,6 +120,12 @@ pub struct Settings {
     /// `equilibration: false` turns it off for subproblems that the
     /// scaling from the bounds already conditions well).
     pub equilibration: bool,
+    /// Iterative refinement of each Newton solve of the conic subproblems
+    /// (setting `refinement: false` turns it off in double precision: the
+    /// directions then carry the static regularization's error, the
+    /// stopping tests stay on the true residuals; single precision always
+    /// refines).
+    pub refinement: bool,
     /// Relative and absolute tolerance of the iterative refinement of each
     /// Newton solve of the conic subproblems (setting
     /// `refinement_tolerance`; `None`: the conic solver's default).
@@ -149,6 +155,7 @@ impl Default for Settings {
             trust_region_factor: 2.0,
             max_weight_scaling: 100.0,
             equilibration: true,
+            refinement: true,
             refinement_tolerance: None,
             subproblem_tolerance: None,
         }
@@ -1618,7 +1625,7 @@ fn settings(c: &mut Checker, fields: &[Field]) {
             }
             continue;
         }
-        if key == "bounds_ctcs" || key == "equilibration" {
+        if key == "bounds_ctcs" || key == "equilibration" || key == "refinement" {
             let flag = match word(&f.value).as_deref() {
                 Some("true") => true,
                 Some("false") => false,
@@ -1627,10 +1634,10 @@ fn settings(c: &mut Checker, fields: &[Field]) {
                     continue;
                 }
             };
-            if key == "bounds_ctcs" {
-                c.settings.bounds_ctcs = flag;
-            } else {
-                c.settings.equilibration = flag;
+            match key.as_str() {
+                "bounds_ctcs" => c.settings.bounds_ctcs = flag,
+                "equilibration" => c.settings.equilibration = flag,
+                _ => c.settings.refinement = flag,
             }
             continue;
         }

@@ -728,6 +728,9 @@ fn solver_tokens(model: &Model, st: &ScvxStructure) -> TokenStream {
                     let c = ::solver_core::conic::Settings {
                         equilibrate_rhs: false,
                         equilibrate_enable: s.equilibration,
+                        // refinement stays on: unrefined f32 directions
+                        // (static regularization 1e-5) fail the race's
+                        // first subproblem
                         ..::solver_core::conic::Settings::single_precision()
                     };
                     // never below the single-precision tolerances
@@ -742,6 +745,7 @@ fn solver_tokens(model: &Model, st: &ScvxStructure) -> TokenStream {
                 } else {
                     let c = ::solver_core::conic::Settings {
                         equilibrate_enable: s.equilibration,
+                        iterative_refinement_enable: s.refinement,
                         ..::solver_core::conic::Settings::default()
                     };
                     let c = match s.refinement_tolerance {

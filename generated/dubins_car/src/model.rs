@@ -83,6 +83,10 @@ pub struct Settings {
     pub max_weight_scaling: Real,
     /// Ruiz equilibration of the conic subproblems.
     pub equilibration: bool,
+    /// Iterative refinement of the Newton solves in the conic
+    /// subproblems (double precision; single precision always
+    /// refines).
+    pub refinement: bool,
     /// Relative and absolute tolerance of the iterative refinement
     /// of each Newton solve in the conic subproblems (`None`: the
     /// conic solver's default).
@@ -107,6 +111,7 @@ pub const SETTINGS: Settings = Settings {
     trust_region_factor: 2.0,
     max_weight_scaling: 100.0,
     equilibration: true,
+    refinement: true,
     refinement_tolerance: None,
     subproblem_tolerance: None,
 };

@@ -1697,6 +1697,7 @@ pub fn default_settings() -> scvx::Settings<Real> {
         } else {
             let c = ::solver_core::conic::Settings {
                 equilibrate_enable: s.equilibration,
+                iterative_refinement_enable: s.refinement,
                 ..::solver_core::conic::Settings::default()
             };
             let c = match s.refinement_tolerance {

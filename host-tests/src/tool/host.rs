@@ -114,6 +114,7 @@ pub fn settings_of(model: &Lowered) -> Settings<f64> {
         conic: {
             let c = solver_core::conic::Settings {
                 equilibrate_enable: s.equilibration,
+                iterative_refinement_enable: s.refinement,
                 ..solver_core::conic::Settings::default()
             };
             let c = match s.refinement_tolerance {
