@@ -206,7 +206,8 @@ pub(crate) fn integrate_in<F: Float, D: Dynamics<F>>(
             *e = F::ONE;
         }
     }
-    // the derivative writes only the pattern's entries; the others stay zero
+    // the derivative accumulates into a zero `k`; each combination of the
+    // stages leaves it zero again
     k.iter_mut().for_each(|e| *e = F::ZERO);
     let h = dtau / F::from_usize(substeps);
     let half = F::from_f64(0.5);
@@ -227,43 +228,47 @@ pub(crate) fn integrate_in<F: Float, D: Dynamics<F>>(
         let dsig = F::ONE / steps;
         // k1 at sigma0
         ctx.derivative(dynamics, v, sigma0, k, &mut eval)?;
-        for (((ac, st), &vi), &ki) in acc
+        for (((ac, st), &vi), ki) in acc
             .iter_mut()
             .zip(stage.iter_mut())
             .zip(v.iter())
-            .zip(k.iter())
+            .zip(k.iter_mut())
         {
-            *ac = ki;
-            *st = vi + half * h * ki;
+            *ac = *ki;
+            *st = vi + half * h * *ki;
+            *ki = F::ZERO;
         }
         // k2 at the midpoint
         let mid = sigma0 + half * dsig;
         ctx.derivative(dynamics, stage, mid, k, &mut eval)?;
-        for (((ac, st), &vi), &ki) in acc
+        for (((ac, st), &vi), ki) in acc
             .iter_mut()
             .zip(stage.iter_mut())
             .zip(v.iter())
-            .zip(k.iter())
+            .zip(k.iter_mut())
         {
-            *ac += two * ki;
-            *st = vi + half * h * ki;
+            *ac += two * *ki;
+            *st = vi + half * h * *ki;
+            *ki = F::ZERO;
         }
         // k3 at the midpoint
         ctx.derivative(dynamics, stage, mid, k, &mut eval)?;
-        for (((ac, st), &vi), &ki) in acc
+        for (((ac, st), &vi), ki) in acc
             .iter_mut()
             .zip(stage.iter_mut())
             .zip(v.iter())
-            .zip(k.iter())
+            .zip(k.iter_mut())
         {
-            *ac += two * ki;
-            *st = vi + h * ki;
+            *ac += two * *ki;
+            *st = vi + h * *ki;
+            *ki = F::ZERO;
         }
         // k4 at the end
         ctx.derivative(dynamics, stage, sigma0 + dsig, k, &mut eval)?;
-        for ((ac, vi), &ki) in acc.iter_mut().zip(v.iter_mut()).zip(k.iter()) {
-            *ac += ki;
+        for ((ac, vi), ki) in acc.iter_mut().zip(v.iter_mut()).zip(k.iter_mut()) {
+            *ac += *ki;
             *vi += h * sixth * *ac;
+            *ki = F::ZERO;
         }
     }
     if !v.iter().all(|e| e.is_finite()) {
@@ -363,7 +368,7 @@ struct Ctx<'s, 'a, F> {
 
 impl<F: Float> Ctx<'_, '_, F> {
     /// Derivative of the augmented state `v` at interval fraction `sigma`,
-    /// written into the pattern's entries of `dv`.
+    /// accumulated into `dv`, which is zero on entry.
     fn derivative<D: Dynamics<F>>(
         &self,
         dynamics: &D,
@@ -389,15 +394,14 @@ impl<F: Float> Ctx<'_, '_, F> {
         }
         // dv = A * v[:, 1..] + [f | 0 | B lm | B lp | ds]
         for (r, (&fr, &dr)) in e.f.iter().zip(e.ds.iter()).enumerate() {
-            let Some(row) = dv.get_mut(r * w + self.pattern.start(r)..(r + 1) * w) else {
+            let Some(row) = dv.get_mut(r * w..(r + 1) * w) else {
                 return Err(DiscretizeError::Length);
             };
-            row.iter_mut().for_each(|x| *x = F::ZERO);
+            if let Some(x) = row.first_mut() {
+                *x = fr;
+            }
             if let Some(x) = row.last_mut() {
                 *x = dr;
-            }
-            if let Some(x) = dv.get_mut(r * w) {
-                *x = fr;
             }
         }
         // Row c is zero before start(c) >= start(r). Up to four consecutive
