@@ -444,8 +444,9 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize, D: Dynamics<T, 
     /// the dual residual is measured against `max(1, |q|, |Px|)`.
     /// A round that does not meet the stopping rules updates the active
     /// set (rows with a negative multiplier leave it, violated rows enter
-    /// it) and the next round starts from its point, at most `budget`
-    /// rounds. Returns the solved point, or
+    /// it) and the next round starts from its point; a round that leaves
+    /// the active set unchanged is followed by one more with the same
+    /// factor (iterative refinement); at most `budget` rounds. Returns the solved point, or
     /// restores the iterate and its residuals; and the rounds taken.
     fn polish(
         &mut self,
@@ -463,6 +464,7 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize, D: Dynamics<T, 
         let mut rounds = 0;
         // the stages whose active set changed in the last round
         let mut changed = (None, None);
+        let mut refined = false;
         for round in 1..=budget {
             rounds = round;
             self.xs
@@ -519,7 +521,12 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize, D: Dynamics<T, 
                 return (Some(info), round);
             }
             if changed == (None, None) {
-                break;
+                // the same active set once more: a refinement step (no
+                // new factorization) against the rounding left by `rho`
+                if refined {
+                    break;
+                }
+                refined = true;
             }
         }
         self.x = self.kept_x;
