@@ -189,6 +189,17 @@ fn tools_present() -> bool {
     true
 }
 
+/// The scalar named by `pub type Real = ...;` in `text`.
+fn real_scalar(text: &str) -> Option<&'static str> {
+    if text.contains("pub type Real = f64;") {
+        Some("f64")
+    } else if text.contains("pub type Real = f32;") {
+        Some("f32")
+    } else {
+        None
+    }
+}
+
 /// The scalar named by `pub type Real = ...;`, when the crate has the conic
 /// solver API that `case/firmware.rs` drives (`Solver::new()` as a `const
 /// fn`, `solve(&mut self) -> Info<Real>`, `x()`).
@@ -199,13 +210,7 @@ fn solver_scalar(lib: &str) -> Option<&'static str> {
     {
         return None;
     }
-    if lib.contains("pub type Real = f64;") {
-        Some("f64")
-    } else if lib.contains("pub type Real = f32;") {
-        Some("f32")
-    } else {
-        None
-    }
+    real_scalar(lib)
 }
 
 fn package_name(manifest: &str) -> Option<String> {
@@ -228,13 +233,7 @@ fn scvx_scalar(solver: &str, model: &str) -> Option<&'static str> {
     if !api.iter().all(|a| solver.contains(a)) {
         return None;
     }
-    if model.contains("pub type Real = f64;") {
-        Some("f64")
-    } else if model.contains("pub type Real = f32;") {
-        Some("f32")
-    } else {
-        None
-    }
+    real_scalar(model)
 }
 
 /// The scalar of a linear-MPC crate with the Riccati solver API that
@@ -246,13 +245,7 @@ fn mpc_scalar(lib: &str) -> Option<&'static str> {
     {
         return None;
     }
-    if lib.contains("pub type Real = f64;") {
-        Some("f64")
-    } else if lib.contains("pub type Real = f32;") {
-        Some("f32")
-    } else {
-        None
-    }
+    real_scalar(lib)
 }
 
 /// `--input FILE` of a `trajgen socp generate` header.

@@ -488,18 +488,7 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize, D: Dynamics<T, 
                 break;
             }
             self.kkt.set_residual(&self.e);
-            self.kkt.solve(
-                &self.model,
-                &self.dynamics,
-                &self.weights,
-                &self.dx,
-                &self.e,
-                &self.gx,
-                &self.gu,
-                &mut self.sx,
-                &mut self.su,
-                &mut self.sl,
-            );
+            self.solve_kkt();
             add_to(&mut self.x, &self.sx);
             add_to(&mut self.u, &self.su);
             add_to(&mut self.lam, &self.sl);
@@ -680,11 +669,9 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize, D: Dynamics<T, 
 
     /// One Newton direction for the complementarity target `sigma_mu`
     /// (the corrector adds the stored affine step's `ds dz`).
-    fn newton_step(&mut self, sigma_mu: T, corrector: bool) {
-        self.xs
-            .linear_term(&self.rdx, sigma_mu, corrector, &mut self.gx);
-        self.us
-            .linear_term(&self.rdu, sigma_mu, corrector, &mut self.gu);
+    /// Solves the factored system for the right-hand sides in `e`, `gx`,
+    /// `gu` into `sx`, `su`, `sl`.
+    fn solve_kkt(&mut self) {
         self.kkt.solve(
             &self.model,
             &self.dynamics,
@@ -697,6 +684,14 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize, D: Dynamics<T, 
             &mut self.su,
             &mut self.sl,
         );
+    }
+
+    fn newton_step(&mut self, sigma_mu: T, corrector: bool) {
+        self.xs
+            .linear_term(&self.rdx, sigma_mu, corrector, &mut self.gx);
+        self.us
+            .linear_term(&self.rdu, sigma_mu, corrector, &mut self.gu);
+        self.solve_kkt();
         self.xs.recover(&self.sx, sigma_mu, corrector);
         self.us.recover(&self.su, sigma_mu, corrector);
     }
