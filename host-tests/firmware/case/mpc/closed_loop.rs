@@ -6,7 +6,7 @@
 //! and `B` and the first input of each solve.
 
 use case::{A, B, NU, NX, Real, STAGES, Solver};
-use solver_core::lqip::Info;
+use solver_core::lqip::{Info, Status};
 
 /// Closed-loop steps per run.
 pub const STEPS: usize = 10;
@@ -50,13 +50,14 @@ pub fn run(solver: &mut Solver) -> [Option<Step>; STEPS] {
     out
 }
 
-/// Overall status: `Solved` when every step is, else the first other one.
+/// Overall status: `Solved` when every step is, else the first other one
+/// (`AlmostSolved` included).
 pub fn status(steps: &[Option<Step>; STEPS]) -> &'static str {
     steps
         .iter()
         .flatten()
         .map(|s| s.info.status)
-        .find(|s| !s.is_solved())
+        .find(|s| *s != Status::Solved)
         .map_or("Solved", |s| s.as_str())
 }
 
