@@ -149,10 +149,13 @@ fn generated_crate_closed_loop_fig8() {
     check_closed_loop(GeneratedRiccatiStep::new(), Scenario::Fig8, 1e-6);
 }
 
+/// Shifted starts through the saturation transients: after the cold
+/// first step no step takes more than three polishing rounds.
 #[test]
 fn generated_crate_closed_loop_hover_recovery() {
     let it = check_closed_loop(GeneratedRiccatiStep::new(), Scenario::Hover, 1e-6);
     assert!(it.iter().all(|&n| n <= 20), "{it:?}");
+    assert!(it.iter().skip(1).all(|&n| n <= 3), "{it:?}");
 }
 
 #[test]

@@ -44,6 +44,7 @@
 // loops and reads like the formulas.
 #![allow(clippy::needless_range_loop)]
 
+mod boxqp;
 mod dynamics;
 mod riccati;
 mod slacks;

@@ -92,7 +92,10 @@ impl WeightShape {
 /// read, `L` written there, upper triangle zeroed); `inv` gets the
 /// reciprocal pivots. False when a pivot is not positive or not finite.
 #[inline(always)]
-fn cholesky<T: Float, const NU: usize>(m: &mut [[T; NU]; NU], inv: &mut [T; NU]) -> bool {
+pub(crate) fn cholesky<T: Float, const NU: usize>(
+    m: &mut [[T; NU]; NU],
+    inv: &mut [T; NU],
+) -> bool {
     for j in 0..NU {
         let mut d = m[j][j];
         for k in 0..j {
@@ -122,7 +125,11 @@ fn cholesky<T: Float, const NU: usize>(m: &mut [[T; NU]; NU], inv: &mut [T; NU])
 /// Solves `L y = b` in place (`L` lower triangular, row-major, `inv` its
 /// reciprocal diagonal).
 #[inline(always)]
-fn forward_sub<T: Float, const NU: usize>(l: &[[T; NU]; NU], inv: &[T; NU], b: &mut [T; NU]) {
+pub(crate) fn forward_sub<T: Float, const NU: usize>(
+    l: &[[T; NU]; NU],
+    inv: &[T; NU],
+    b: &mut [T; NU],
+) {
     for i in 0..NU {
         let mut s = b[i];
         for j in 0..i {
@@ -134,7 +141,11 @@ fn forward_sub<T: Float, const NU: usize>(l: &[[T; NU]; NU], inv: &[T; NU], b: &
 
 /// Solves `L' y = b` in place.
 #[inline(always)]
-fn backward_sub<T: Float, const NU: usize>(l: &[[T; NU]; NU], inv: &[T; NU], b: &mut [T; NU]) {
+pub(crate) fn backward_sub<T: Float, const NU: usize>(
+    l: &[[T; NU]; NU],
+    inv: &[T; NU],
+    b: &mut [T; NU],
+) {
     for i in (0..NU).rev() {
         let mut s = b[i];
         for j in i + 1..NU {
@@ -259,6 +270,63 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize> Riccati<T, NX, 
             add_diag(next, &dx[k - 1]);
         }
         true
+    }
+
+    /// `R + B'P_{k+1}B` of stage `k` (the Hessian of the cost-to-go in
+    /// `u_k` at fixed `x_k`) from the last factor `L L'` of it plus the
+    /// diagonal `du` of `u_k`.
+    pub fn input_hessian(&self, k: usize, du: &[T; NU]) -> [[T; NU]; NU] {
+        let mut m = [[T::ZERO; NU]; NU];
+        if let Some(l) = self.chol.get(k) {
+            for i in 0..NU {
+                for j in 0..=i {
+                    let v = dot(&l[i], &l[j]);
+                    m[i][j] = v;
+                    m[j][i] = v;
+                }
+                m[i][i] -= du[i];
+            }
+        }
+        m
+    }
+
+    /// `-(L L')^{-1} g` for the factor `L L'` of stage `k`: the
+    /// minimizer of `g'd + 1/2 d'Quu d`.
+    pub fn input_step(&self, k: usize, g: &[T; NU]) -> [T; NU] {
+        let (Some(l), Some(inv)) = (self.chol.get(k), self.inv_diag.get(k)) else {
+            return [T::ZERO; NU];
+        };
+        let mut d = *g;
+        forward_sub(l, inv, &mut d);
+        backward_sub(l, inv, &mut d);
+        for v in d.iter_mut() {
+            *v = -*v;
+        }
+        d
+    }
+
+    /// `B'P_{k+1}A v = L Z'A v` of stage `k` from the last factor.
+    pub fn cross_term<D: Dynamics<T, NX, NU>>(
+        &self,
+        dynamics: &D,
+        k: usize,
+        v: &[T; NX],
+    ) -> [T; NU] {
+        let (Some(l), Some(zt)) = (self.chol.get(k), self.zt.get(k)) else {
+            return [T::ZERO; NU];
+        };
+        let av = dynamics.a_x(v);
+        let mut w = [T::ZERO; NU];
+        for (wi, zc) in w.iter_mut().zip(zt) {
+            *wi = dot(zc, &av);
+        }
+        let mut out = [T::ZERO; NU];
+        for (i, o) in out.iter_mut().enumerate() {
+            for j in 0..=i {
+                *o += l[i][j] * w[j];
+            }
+        }
+        out
     }
 
     /// Forms `P_{k+1} e_k` for the dynamics residuals `e` of the next

@@ -7,6 +7,7 @@
 //! the absent rows drop out of every sum.
 
 use super::Bounds;
+use super::boxqp::{Sides, StageBox};
 use crate::float::Float;
 
 /// Iterate, step and residuals of the bounds of one block.
@@ -31,6 +32,13 @@ pub(crate) struct Slacks<T, const N: usize, const H: usize> {
     /// Active marks (1 or 0) of the upper and lower rows during a polish.
     au: [[T; N]; H],
     al: [[T; N]; H],
+    /// Stages whose active set the last [`Slacks::polish_multipliers`]
+    /// (or [`Slacks::set_stage_sides`]) changed.
+    changed: [bool; H],
+    /// No row is active, and the last [`Slacks::polish_point`] violated
+    /// no bound.
+    none_active: bool,
+    violated: bool,
     /// 1 where the upper (lower) bound is present, else 0.
     mu: [T; N],
     ml: [T; N],
@@ -62,6 +70,9 @@ impl<T: Float, const N: usize, const H: usize> Slacks<T, N, H> {
         isl: [[T::ZERO; N]; H],
         au: [[T::ZERO; N]; H],
         al: [[T::ZERO; N]; H],
+        changed: [false; H],
+        none_active: true,
+        violated: false,
         mu: [T::ZERO; N],
         ml: [T::ZERO; N],
         ub: [T::ZERO; N],
@@ -283,6 +294,7 @@ impl<T: Float, const N: usize, const H: usize> Slacks<T, N, H> {
                 self.al[k][i] = self.ml[i] * active(self.sl[k][i], self.zl[k][i]);
             }
         }
+        self.none_active = self.no_marks();
         self.dsu = self.su;
         self.dsl = self.sl;
         self.dzu = self.zu;
@@ -313,11 +325,23 @@ impl<T: Float, const N: usize, const H: usize> Slacks<T, N, H> {
 
     /// The polished point's slacks at `v`: zero on the active rows,
     /// `max(h - Gv, 0)` on the other present rows; all multipliers zero.
-    pub fn polish_point(&mut self, v: &[[T; N]; H]) {
+    /// Returns the largest violation of an inactive present bound and the
+    /// largest distance of `v` inside an active bound relative to
+    /// `max(1, |bound|)` (where the penalty of the polishing step implies
+    /// a negative multiplier).
+    pub fn polish_point(&mut self, v: &[[T; N]; H]) -> (T, T) {
+        let mut violation = [T::ZERO; N];
+        let mut inside = [T::ZERO; N];
         for k in 0..H {
             for i in 0..N {
                 let su = (self.ub[i] - v[k][i]).max(T::ZERO);
                 let sl = (v[k][i] - self.lb[i]).max(T::ZERO);
+                let over_u = (self.mu[i] - self.au[k][i]) * (v[k][i] - self.ub[i]);
+                let over_l = (self.ml[i] - self.al[k][i]) * (self.lb[i] - v[k][i]);
+                violation[i] = violation[i].max(over_u).max(over_l);
+                let in_u = self.au[k][i] * (self.ub[i] - v[k][i]);
+                let in_l = self.al[k][i] * (v[k][i] - self.lb[i]);
+                inside[i] = inside[i].max(in_u).max(in_l);
                 // absent rows keep s = 1
                 self.su[k][i] = (self.mu[i] - self.au[k][i]) * su + T::ONE - self.mu[i];
                 self.sl[k][i] = (self.ml[i] - self.al[k][i]) * sl + T::ONE - self.ml[i];
@@ -325,6 +349,23 @@ impl<T: Float, const N: usize, const H: usize> Slacks<T, N, H> {
                 self.zl[k][i] = T::ZERO;
             }
         }
+        let violation = lane_max(&violation);
+        self.violated = violation > T::ZERO;
+        for i in 0..N {
+            inside[i] /= T::ONE.max(self.ub[i].abs()).max(self.lb[i].abs());
+        }
+        (violation, lane_max(&inside))
+    }
+
+    /// True when no row is marked active.
+    fn no_marks(&self) -> bool {
+        let mut n = [T::ZERO; N];
+        for k in 0..H {
+            for i in 0..N {
+                n[i] += self.au[k][i] + self.al[k][i];
+            }
+        }
+        lane_sum(&n) == T::ZERO
     }
 
     /// Multipliers of the polished point's active rows from its dual
@@ -334,8 +375,15 @@ impl<T: Float, const N: usize, const H: usize> Slacks<T, N, H> {
     /// multiplier is positive, an inactive one becomes active when `v`
     /// violates it. Returns the last stage whose active set changed.
     pub fn polish_multipliers(&mut self, v: &[[T; N]; H], rd: &mut [[T; N]; H]) -> Option<usize> {
-        let mut changed = None;
+        if self.none_active && !self.violated {
+            // the multipliers stay zero and no row enters
+            self.changed = [false; H];
+            return None;
+        }
+        let mut last = None;
         for k in 0..H {
+            // branch-free over the rows, so the loop vectorizes
+            let mut moved = [T::ZERO; N];
             for i in 0..N {
                 let (au, al) = (self.au[k][i], self.al[k][i]);
                 let zu = -rd[k][i];
@@ -344,25 +392,97 @@ impl<T: Float, const N: usize, const H: usize> Slacks<T, N, H> {
                 self.zl[k][i] = al * zl.max(T::ZERO);
                 rd[k][i] += self.zu[k][i] - self.zl[k][i];
                 let next_u = self.mu[i]
-                    * mark(if au > T::ZERO {
-                        zu > T::ZERO
-                    } else {
-                        v[k][i] > self.ub[i]
-                    });
+                    * (au * mark(zu > T::ZERO) + (T::ONE - au) * mark(v[k][i] > self.ub[i]));
                 let next_l = self.ml[i]
-                    * mark(if al > T::ZERO {
-                        zl > T::ZERO
-                    } else {
-                        v[k][i] < self.lb[i]
-                    });
-                if next_u != au || next_l != al {
-                    changed = Some(k);
-                }
+                    * (al * mark(zl > T::ZERO) + (T::ONE - al) * mark(v[k][i] < self.lb[i]));
+                moved[i] = (next_u - au).abs() + (next_l - al).abs();
                 self.au[k][i] = next_u;
                 self.al[k][i] = next_l;
             }
+            let changed = lane_sum(&moved) > T::ZERO;
+            if changed {
+                last = Some(k);
+            }
+            self.changed[k] = changed;
         }
-        changed
+        self.none_active = self.no_marks();
+        last
+    }
+
+    /// True when the last [`Slacks::polish_multipliers`] changed the
+    /// active set of stage `k`.
+    pub fn stage_changed(&self, k: usize) -> bool {
+        self.changed.get(k).copied().unwrap_or(false)
+    }
+
+    /// The last stage whose active set the last
+    /// [`Slacks::polish_multipliers`] changed, after any
+    /// [`Slacks::set_stage_sides`].
+    pub fn last_changed(&self) -> Option<usize> {
+        (0..H).rev().find(|&k| self.changed[k])
+    }
+
+    /// The box of the step `d` from the stage vector `v` of stage `k`
+    /// (`lb - v <= d <= ub - v` on the present bounds) and the gradient
+    /// of the polished point's cost without bound multipliers there, from
+    /// the dual residual `rd` that [`Slacks::polish_multipliers`] left.
+    pub fn stage_problem(&self, k: usize, v: &[T; N], rd: &[T; N]) -> (StageBox<T, N>, [T; N]) {
+        let mut b = StageBox {
+            lo: [T::ZERO; N],
+            hi: [T::ZERO; N],
+            has_lo: [false; N],
+            has_hi: [false; N],
+        };
+        let mut g = *rd;
+        if let (Some(zu), Some(zl)) = (self.zu.get(k), self.zl.get(k)) {
+            for i in 0..N {
+                b.lo[i] = self.lb[i] - v[i];
+                b.hi[i] = self.ub[i] - v[i];
+                b.has_lo[i] = self.ml[i] > T::ZERO;
+                b.has_hi[i] = self.mu[i] > T::ZERO;
+                g[i] = rd[i] - zu[i] + zl[i];
+            }
+        }
+        (b, g)
+    }
+
+    /// True when stage `k` has no active bound and was not changed by the
+    /// last [`Slacks::polish_multipliers`] (its factor has no penalty).
+    pub fn stage_free(&self, k: usize) -> bool {
+        let (Some(au), Some(al)) = (self.au.get(k), self.al.get(k)) else {
+            return false;
+        };
+        !self.stage_changed(k) && au.iter().chain(al).all(|v| *v == T::ZERO)
+    }
+
+    /// True when `v + d` lies within the present bounds.
+    pub fn within(&self, v: &[T; N], d: &[T; N]) -> bool {
+        (0..N).all(|i| {
+            let w = v[i] + d[i];
+            !(self.mu[i] > T::ZERO && w > self.ub[i] || self.ml[i] > T::ZERO && w < self.lb[i])
+        })
+    }
+
+    /// Makes the active set of stage `k` the bounds of `sides`.
+    pub fn set_stage_sides(&mut self, k: usize, sides: &Sides<N>) {
+        if let (Some(au), Some(al), Some(changed)) = (
+            self.au.get_mut(k),
+            self.al.get_mut(k),
+            self.changed.get_mut(k),
+        ) {
+            let mut moved = T::ZERO;
+            for i in 0..N {
+                let (u, l) = (
+                    self.mu[i] * mark(sides.upper[i]),
+                    self.ml[i] * mark(sides.lower[i]),
+                );
+                moved += (u - au[i]).abs() + (l - al[i]).abs();
+                au[i] = u;
+                al[i] = l;
+            }
+            *changed |= moved > T::ZERO;
+            self.none_active = self.no_marks();
+        }
     }
 
     /// Restores the slacks and multipliers kept by [`Slacks::polish_start`].

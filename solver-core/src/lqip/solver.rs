@@ -1,5 +1,6 @@
 //! The interior-point loop.
 
+use super::boxqp;
 use super::dynamics::{Dense, Dynamics};
 use super::riccati::{Riccati, WeightShape};
 use super::slacks::{Slacks, shift};
@@ -248,7 +249,9 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize, D: Dynamics<T, 
     /// point: the active bounds (`s < z`) held as equalities, the others
     /// dropped, found by up to [`Settings::polish_rounds`] Newton steps
     /// that move bounds with a negative multiplier out of the active set
-    /// and violated ones into it (each counted as an iteration). The
+    /// and violated ones into it, the input bounds from the first changed
+    /// stage on predicted by a rollout of the stages' box-constrained
+    /// input problems (each step counted as an iteration). The
     /// polished point is returned only when it meets the stopping rules
     /// below; else the iterate is restored, and the next try waits for a
     /// 100 times lower complementarity.
@@ -444,10 +447,13 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize, D: Dynamics<T, 
     /// the dual residual is measured against `max(1, |q|, |Px|)`.
     /// A round that does not meet the stopping rules updates the active
     /// set (rows with a negative multiplier leave it, violated rows enter
-    /// it) and the next round starts from its point; a round that leaves
-    /// the active set unchanged is followed by one more with the same
-    /// factor (iterative refinement); at most `budget` rounds. Returns the solved point, or
-    /// restores the iterate and its residuals; and the rounds taken.
+    /// it; the input bounds as [`Solver::predict_input_sides`] predicts)
+    /// and the next round starts from its point; a round that surely fails
+    /// (a violated inactive bound, or a point inside an active one) skips
+    /// the full residuals. A round that leaves the active set unchanged is
+    /// followed by one more with the same factor (iterative refinement);
+    /// at most `budget` rounds. Returns the solved point, or restores the
+    /// iterate and its residuals; and the rounds taken.
     fn polish(
         &mut self,
         data_norm: T,
@@ -492,8 +498,34 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize, D: Dynamics<T, 
             add_to(&mut self.x, &self.sx);
             add_to(&mut self.u, &self.su);
             add_to(&mut self.lam, &self.sl);
-            self.xs.polish_point(&self.x);
-            self.us.polish_point(&self.u);
+            let (violation_x, inside_x) = self.xs.polish_point(&self.x);
+            let (violation_u, inside_u) = self.us.polish_point(&self.u);
+            let violation = violation_x.max(violation_u);
+            // The round cannot pass when it violates an inactive bound (its
+            // slack is at most twice the primal scale) or lies inside an
+            // active one by more than the rounding of the bound value
+            // (the penalty then gives that row a multiplier below
+            // -16 eps rho max(1, |bound|), with rho = 100 / tol_feas, far
+            // beyond the dual tolerance). Its residuals are then those of
+            // the linear system just solved: zero dynamics residuals and
+            // the dual residual (the bound multipliers are zero), which the
+            // next round starts from.
+            let two_tol = (T::ONE + T::ONE) * self.settings.tol_feas;
+            let fails = (violation > two_tol * data_norm
+                && violation > two_tol * data_norm.max(norm_inf(&self.x)).max(norm_inf(&self.u)))
+                || inside_x.max(inside_u) > T::from_f64(16.0) * T::EPSILON;
+            if fails {
+                self.e = [[T::ZERO; NX]; H];
+                self.polish_dual();
+                changed = (
+                    self.xs.polish_multipliers(&self.x, &mut self.rdx),
+                    self.us.polish_multipliers(&self.u, &mut self.rdu),
+                );
+                if changed.1.is_some() {
+                    changed.1 = self.predict_input_sides();
+                }
+                continue;
+            }
             // the dual residual without bound multipliers gives the active
             // ones, which it then takes in
             let mut r = self.residuals(data_norm, q_norm);
@@ -508,6 +540,9 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize, D: Dynamics<T, 
             if info.status == Status::Solved {
                 info.iterations = iteration + round;
                 return (Some(info), round);
+            }
+            if changed.1.is_some() {
+                changed.1 = self.predict_input_sides();
             }
             if changed == (None, None) {
                 // the same active set once more: a refinement step (no
@@ -525,6 +560,55 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize, D: Dynamics<T, 
         self.us.polish_restore();
         self.residuals(data_norm, q_norm);
         (None, rounds)
+    }
+
+    /// Replaces the input active sets that [`Slacks::polish_multipliers`]
+    /// gave, from the first stage it changed on, by a rollout of the
+    /// stage problems: at stage `k` the bounds active at the minimizer of
+    /// the cost-to-go's model over the input box, `g'd + 1/2 d'(R +
+    /// B'P_{k+1}B)d` with the gradient `g` of the dual residual plus
+    /// `B'P_{k+1}A dx_k` (the predicted state change), then `dx_{k+1} = A
+    /// dx_k + B d`. When the end of a saturated arc moves, the update adds
+    /// every violated input of the stage where the arc now ends, though
+    /// the coupling of the inputs keeps only some of them at the bound;
+    /// and a bound released at one stage moves the states that the next
+    /// stages' bounds then hold. Returns the last stage whose input active
+    /// set changed.
+    fn predict_input_sides(&mut self) -> Option<usize> {
+        let first = (0..H).find(|&k| self.us.stage_changed(k))?;
+        let mut dx = [T::ZERO; NX];
+        for k in first..H {
+            let (b, mut g) = self.us.stage_problem(k, &self.u[k], &self.rdu[k]);
+            if k > first {
+                for (gi, v) in g
+                    .iter_mut()
+                    .zip(&self.kkt.cross_term(&self.dynamics, k, &dx))
+                {
+                    *gi += *v;
+                }
+            }
+            // a stage without bounds in its factor: its unconstrained
+            // minimizer, kept when it stays within the box
+            let mut d = [T::ZERO; NU];
+            let free = self.us.stage_free(k) && {
+                d = self.kkt.input_step(k, &g);
+                self.us.within(&self.u[k], &d)
+            };
+            if !free {
+                let m = self.kkt.input_hessian(k, &self.du[k]);
+                let Some((sides, step)) = boxqp::solve(&m, &g, &b) else {
+                    break;
+                };
+                self.us.set_stage_sides(k, &sides);
+                d = step;
+            }
+            let mut next = self.dynamics.a_x(&dx);
+            for (n, v) in next.iter_mut().zip(&self.dynamics.b_u(&d)) {
+                *n += *v;
+            }
+            dx = next;
+        }
+        self.us.last_changed()
     }
 
     /// The equality-constrained least-squares start.
@@ -664,6 +748,33 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize, D: Dynamics<T, 
             multiplier_terms,
             b_nu: b_nu.total(),
             objective: obj_x.total() + obj_u.total(),
+        }
+    }
+
+    /// The dual residuals `rdx`, `rdu` of a polished point (whose bound
+    /// multipliers are zero): the part of [`Solver::residuals`] that the
+    /// next polishing round needs.
+    fn polish_dual(&mut self) {
+        for k in 0..H {
+            let mut r = self.weights.q_times(&self.model, k + 1 == H, &self.x[k]);
+            if let Some(next) = self.lam.get(k + 1) {
+                for (ri, v) in r.iter_mut().zip(&self.dynamics.at_x(next)) {
+                    *ri += *v;
+                }
+            }
+            for ((ri, li), qi) in r.iter_mut().zip(&self.lam[k]).zip(&self.q_lin[k]) {
+                *ri += *qi - *li;
+            }
+            self.rdx[k] = r;
+            let mut r = mul_rows(&self.model.r, &self.u[k]);
+            for ((ri, v), ri_lin) in r
+                .iter_mut()
+                .zip(&self.dynamics.bt_x(&self.lam[k]))
+                .zip(&self.r_lin[k])
+            {
+                *ri += *v + *ri_lin;
+            }
+            self.rdu[k] = r;
         }
     }
 
