@@ -305,6 +305,51 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize> Riccati<T, NX, 
         d
     }
 
+    /// `A'(v - Z L^{-1} B'v)` of stage `k`: a change `v` of the
+    /// cost-to-go gradient at `x_{k+1}` carried to `x_k` through the
+    /// stage's optimal input (the closed loop `A - B L'^{-1} Z'A`).
+    pub fn closed_loop_back<D: Dynamics<T, NX, NU>>(
+        &self,
+        dynamics: &D,
+        k: usize,
+        v: &[T; NX],
+    ) -> [T; NX] {
+        let (Some(l), Some(inv), Some(zt)) =
+            (self.chol.get(k), self.inv_diag.get(k), self.zt.get(k))
+        else {
+            return [T::ZERO; NX];
+        };
+        let mut y = dynamics.bt_x(v);
+        forward_sub(l, inv, &mut y);
+        let mut t = *v;
+        for (zc, yc) in zt.iter().zip(&y) {
+            axpy(&mut t, -*yc, zc);
+        }
+        dynamics.at_x(&t)
+    }
+
+    /// `A'Z L' d` of stage `k`: the gradient at `x_k` of the cost of
+    /// holding the stage's input `d` away from its optimum `u_k(x_k)`.
+    pub fn held_input_gradient<D: Dynamics<T, NX, NU>>(
+        &self,
+        dynamics: &D,
+        k: usize,
+        d: &[T; NU],
+    ) -> [T; NX] {
+        let (Some(l), Some(zt)) = (self.chol.get(k), self.zt.get(k)) else {
+            return [T::ZERO; NX];
+        };
+        let mut t = [T::ZERO; NX];
+        for (j, zc) in zt.iter().enumerate() {
+            let mut w = T::ZERO;
+            for i in j..NU {
+                w += l[i][j] * d[i];
+            }
+            axpy(&mut t, w, zc);
+        }
+        dynamics.at_x(&t)
+    }
+
     /// `B'P_{k+1}A v = L Z'A v` of stage `k` from the last factor.
     pub fn cross_term<D: Dynamics<T, NX, NU>>(
         &self,

@@ -46,6 +46,9 @@ pub struct Solver<T, const NX: usize, const NU: usize, const H: usize, D = Dense
     sx: [[T; NX]; H],
     su: [[T; NU]; H],
     sl: [[T; NX]; H],
+    /// Predicted change of the cost-to-go gradient at `x_{k+1}` (entry
+    /// `k`) while a polish predicts input bounds.
+    shift: [[T; NX]; H],
     /// The iterate while a polish runs.
     kept_x: [[T; NX]; H],
     kept_u: [[T; NU]; H],
@@ -115,6 +118,7 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize, D: Dynamics<T, 
             sx: [[T::ZERO; NX]; H],
             su: [[T::ZERO; NU]; H],
             sl: [[T::ZERO; NX]; H],
+            shift: [[T::ZERO; NX]; H],
             kept_x: [[T::ZERO; NX]; H],
             kept_u: [[T::ZERO; NU]; H],
             kept_lam: [[T::ZERO; NX]; H],
@@ -563,22 +567,93 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize, D: Dynamics<T, 
     }
 
     /// Replaces the input active sets that [`Slacks::polish_multipliers`]
-    /// gave, from the first stage it changed on, by a rollout of the
-    /// stage problems: at stage `k` the bounds active at the minimizer of
-    /// the cost-to-go's model over the input box, `g'd + 1/2 d'(R +
-    /// B'P_{k+1}B)d` with the gradient `g` of the dual residual plus
-    /// `B'P_{k+1}A dx_k` (the predicted state change), then `dx_{k+1} = A
-    /// dx_k + B d`. When the end of a saturated arc moves, the update adds
-    /// every violated input of the stage where the arc now ends, though
-    /// the coupling of the inputs keeps only some of them at the bound;
-    /// and a bound released at one stage moves the states that the next
-    /// stages' bounds then hold. Returns the last stage whose input active
-    /// set changed.
+    /// gave by a prediction from the round's factor, in two sweeps over
+    /// the stage problems `g'd + 1/2 d'(R + B'P_{k+1}B)d` over the input
+    /// box (`g` from the dual residual, the stage's state held).
+    ///
+    /// Backward, from the last changed stage: a changed stage whose
+    /// unconstrained minimizer leaves the box and whose box minimizer keeps
+    /// the bounds in its factor holds its inputs at the box minimizer, `held` away from the
+    /// unconstrained one, which changes the cost-to-go gradient at `x_k`
+    /// by `A'Z L' held`; the changes are carried to the earlier stages
+    /// through the closed loop (`A'(I - P_{k+1}B Quu^{-1}B')`) and enter
+    /// their gradients as `B'` times the change at `x_{k+1}`.
+    ///
+    /// Forward, from the first changed stage (stage 0 when the backward
+    /// sweep changed a gradient): each stage's active set becomes the
+    /// bounds active at its box minimizer, with `B'P_{k+1}A dx_k` of the
+    /// predicted state change added to the gradient, then `dx_{k+1} = A
+    /// dx_k + B d`.
+    ///
+    /// When the end of a saturated arc moves, the plain update adds every
+    /// violated input of the stage where the arc now ends, though the
+    /// coupling of the inputs keeps only some of them at the bound, and
+    /// adds the slightly violated inputs of the stage before, which the
+    /// new arc end then pulls back inside; a bound released at one stage
+    /// moves the states that the next stages' bounds then hold. Returns
+    /// the last stage whose input active set changed.
     fn predict_input_sides(&mut self) -> Option<usize> {
-        let first = (0..H).find(|&k| self.us.stage_changed(k))?;
+        let mut first = (0..H).find(|&k| self.us.stage_changed(k))?;
+        let last = (0..H)
+            .rev()
+            .find(|&k| self.us.stage_changed(k))
+            .unwrap_or(first);
+        // backward: the gradient change at x_k that holding the inputs of
+        // changed stages without bounds in their factor at their box
+        // minimizer causes
+        self.shift = [[T::ZERO; NX]; H];
+        let mut lam = [T::ZERO; NX];
+        let mut any = false;
+        for k in (0..=last).rev() {
+            self.shift[k] = lam;
+            let mut back = if any {
+                self.kkt.closed_loop_back(&self.dynamics, k, &lam)
+            } else {
+                [T::ZERO; NX]
+            };
+            if self.us.stage_changed(k) {
+                let (b, mut g) = self.us.stage_problem(k, &self.u[k], &self.rdu[k]);
+                for (gi, v) in g.iter_mut().zip(&self.dynamics.bt_x(&lam)) {
+                    *gi += *v;
+                }
+                let unconstrained = self.kkt.input_step(k, &g);
+                if !self.us.within(&self.u[k], &unconstrained) {
+                    let m = self.kkt.input_hessian(k, &self.du[k]);
+                    // the rows in the factor (the penalized ones) must stay
+                    // held: their gain is zero, `held` is zero there
+                    let solved = boxqp::solve(&m, &g, &b).filter(|(sides, _)| {
+                        (0..NU)
+                            .all(|i| self.du[k][i] == T::ZERO || sides.upper[i] || sides.lower[i])
+                    });
+                    if let Some((_, d)) = solved {
+                        let mut held = d;
+                        for ((h, v), di) in held.iter_mut().zip(&unconstrained).zip(&self.du[k]) {
+                            *h = if *di == T::ZERO { *h - *v } else { T::ZERO };
+                        }
+                        for (bi, v) in back.iter_mut().zip(&self.kkt.held_input_gradient(
+                            &self.dynamics,
+                            k,
+                            &held,
+                        )) {
+                            *bi += *v;
+                        }
+                        any = true;
+                    }
+                }
+            }
+            lam = back;
+        }
+        if any {
+            first = 0;
+        }
         let mut dx = [T::ZERO; NX];
         for k in first..H {
             let (b, mut g) = self.us.stage_problem(k, &self.u[k], &self.rdu[k]);
+            if any {
+                for (gi, v) in g.iter_mut().zip(&self.dynamics.bt_x(&self.shift[k])) {
+                    *gi += *v;
+                }
+            }
             if k > first {
                 for (gi, v) in g
                     .iter_mut()
