@@ -158,10 +158,13 @@ fn generated_crate_closed_loop_hover_recovery() {
     assert!(it.iter().skip(1).all(|&n| n <= 3), "{it:?}");
 }
 
+/// Cold starts: through the saturated hover transient the polish tried
+/// from the interior-point iterates ends every solve within 10 iterations.
 #[test]
 fn generated_crate_closed_loops_with_cold_starts() {
     check_closed_loop(GeneratedRiccatiStep::new().cold(), Scenario::Fig8v, 1e-6);
-    check_closed_loop(GeneratedRiccatiStep::new().cold(), Scenario::Hover, 1e-6);
+    let it = check_closed_loop(GeneratedRiccatiStep::new().cold(), Scenario::Hover, 1e-6);
+    assert!(it.iter().all(|&n| n <= 10), "{it:?}");
 }
 
 /// The cold hover solve at N = 10, 20, 30 ends on a polished point (zero

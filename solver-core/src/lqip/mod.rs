@@ -21,10 +21,13 @@
 //! corrector). Once the complementarity is small, each iteration first
 //! tries the polished point: the bounds the iterate marks active held as
 //! equalities, the active set corrected by a few Newton steps (a
-//! primal-dual active-set iteration), kept only when it meets the stopping
-//! rules. From the shifted start of a receding-horizon step this usually
-//! ends the solve in one factorization. The initial point's system depends on the model only; its
-//! factor is kept between solves until [`Solver::model_mut`] is called.
+//! primal-dual active-set iteration whose input bounds are predicted from
+//! the factor by the stages' box-constrained input problems), kept only
+//! when it meets the stopping rules. From the shifted start of a
+//! receding-horizon step this usually ends the solve in one
+//! factorization, and in two when the active set moves. The initial
+//! point's system depends on the model only; its factor is kept between
+//! solves until [`Solver::model_mut`] is called.
 //! All blocks are fixed-size (`NX x NX`, `NU x NX`, `NU x NU`), so the
 //! compiler unrolls and vectorizes the kernels. Every product with `A`
 //! and `B` goes through a [`Dynamics`]: [`Dense`] forms them from the

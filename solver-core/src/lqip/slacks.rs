@@ -35,6 +35,13 @@ pub(crate) struct Slacks<T, const N: usize, const H: usize> {
     /// Stages whose active set the last [`Slacks::polish_multipliers`]
     /// (or [`Slacks::set_stage_sides`]) changed.
     changed: [bool; H],
+    /// Rows that the last [`Slacks::polish_multipliers`] made active (1),
+    /// and rows whose entry [`Slacks::set_stage_sides`] declined once in
+    /// this polish (1): it keeps them the next time.
+    added_u: [[bool; N]; H],
+    added_l: [[bool; N]; H],
+    declined_u: [[bool; N]; H],
+    declined_l: [[bool; N]; H],
     /// No row is active, and the last [`Slacks::polish_point`] violated
     /// no bound.
     none_active: bool,
@@ -71,6 +78,10 @@ impl<T: Float, const N: usize, const H: usize> Slacks<T, N, H> {
         au: [[T::ZERO; N]; H],
         al: [[T::ZERO; N]; H],
         changed: [false; H],
+        added_u: [[false; N]; H],
+        added_l: [[false; N]; H],
+        declined_u: [[false; N]; H],
+        declined_l: [[false; N]; H],
         none_active: true,
         violated: false,
         mu: [T::ZERO; N],
@@ -295,6 +306,8 @@ impl<T: Float, const N: usize, const H: usize> Slacks<T, N, H> {
             }
         }
         self.none_active = self.no_marks();
+        self.declined_u = [[false; N]; H];
+        self.declined_l = [[false; N]; H];
         self.dsu = self.su;
         self.dsl = self.sl;
         self.dzu = self.zu;
@@ -378,6 +391,8 @@ impl<T: Float, const N: usize, const H: usize> Slacks<T, N, H> {
         if self.none_active && !self.violated {
             // the multipliers stay zero and no row enters
             self.changed = [false; H];
+            self.added_u = [[false; N]; H];
+            self.added_l = [[false; N]; H];
             return None;
         }
         let mut last = None;
@@ -396,6 +411,8 @@ impl<T: Float, const N: usize, const H: usize> Slacks<T, N, H> {
                 let next_l = self.ml[i]
                     * (al * mark(zl > T::ZERO) + (T::ONE - al) * mark(v[k][i] < self.lb[i]));
                 moved[i] = (next_u - au).abs() + (next_l - al).abs();
+                self.added_u[k][i] = next_u > au;
+                self.added_l[k][i] = next_l > al;
                 self.au[k][i] = next_u;
                 self.al[k][i] = next_l;
             }
@@ -463,7 +480,10 @@ impl<T: Float, const N: usize, const H: usize> Slacks<T, N, H> {
         })
     }
 
-    /// Makes the active set of stage `k` the bounds of `sides`.
+    /// Makes the active set of stage `k` the bounds of `sides`, except
+    /// that a row which the last [`Slacks::polish_multipliers`] added and
+    /// `sides` leaves out stays out only the first time in a polish (so a
+    /// prediction cannot hold the same violated row out round after round).
     pub fn set_stage_sides(&mut self, k: usize, sides: &Sides<N>) {
         if let (Some(au), Some(al), Some(changed)) = (
             self.au.get_mut(k),
@@ -472,10 +492,18 @@ impl<T: Float, const N: usize, const H: usize> Slacks<T, N, H> {
         ) {
             let mut moved = T::ZERO;
             for i in 0..N {
-                let (u, l) = (
-                    self.mu[i] * mark(sides.upper[i]),
-                    self.ml[i] * mark(sides.lower[i]),
-                );
+                let mut u = self.mu[i] * mark(sides.upper[i]);
+                let mut l = self.ml[i] * mark(sides.lower[i]);
+                let leave_u = self.added_u[k][i] && u == T::ZERO;
+                let leave_l = self.added_l[k][i] && l == T::ZERO;
+                if leave_u && self.declined_u[k][i] {
+                    (u, l) = (T::ONE, T::ZERO);
+                } else if leave_l && self.declined_l[k][i] {
+                    (u, l) = (T::ZERO, T::ONE);
+                } else {
+                    self.declined_u[k][i] |= leave_u;
+                    self.declined_l[k][i] |= leave_l;
+                }
                 moved += (u - au[i]).abs() + (l - al[i]).abs();
                 au[i] = u;
                 al[i] = l;
