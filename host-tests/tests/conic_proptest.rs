@@ -232,15 +232,12 @@ macro_rules! suite {
 suite! {
     random_qp_agrees_with_clarabel, strict_random_qp, qp_spec, 120;
     random_socp_agrees_with_clarabel,
-        #[ignore = "solver-core: some problems stop at AlmostSolved near the optimum where Clarabel reaches Solved"]
         strict_random_socp, socp_spec, 120;
     random_lp_agrees_with_clarabel,
-        #[ignore = "solver-core: some problems stop at AlmostSolved near the optimum (a direction that is not finite) where Clarabel reaches Solved"]
         strict_random_lp, lp_spec, 80;
     rank_deficient_equalities_agree_with_clarabel, strict_rank_deficient_equalities, degenerate_spec, 80;
     badly_scaled_problems_agree_with_clarabel, strict_badly_scaled_problems, scaled_spec, 80;
     larger_sparse_problems_agree_with_clarabel,
-        #[ignore = "solver-core: some problems stop at AlmostSolved where Clarabel reaches Solved"]
         strict_larger_sparse_problems, large_spec, 20;
 }
 

@@ -298,6 +298,19 @@ fn nearly_infeasible_cone() {
     );
 }
 
+/// Infeasible by the size of the tolerance: the certificate scaled to
+/// `|z| = 1` has `b'y + h'z` of about -1e-8, `tol_infeas_abs` itself.
+/// Clarabel certifies both, in 14 and 25 iterations.
+#[test]
+fn infeasible_at_the_tolerance() {
+    both("sum x = -1e-8", &simplex(-1e-8), Status::PrimalInfeasible);
+    both(
+        "ball radius 1 - 1e-8",
+        &tight_ball(1.0 - 1e-8),
+        Status::PrimalInfeasible,
+    );
+}
+
 #[test]
 fn nearly_unbounded() {
     // minimize -x over 0 <= x <= 1e6: a far bound
@@ -651,19 +664,6 @@ fn scvx_absurd_guess_target_tracking() {
 
 // ---------------------------------------------------------------------------
 // Known weaknesses (solver-core), kept as failing tests
-
-#[test]
-#[ignore = "solver-core: an infeasibility at the feasibility tolerance (sum x = -1e-8 over x >= 0; \
-            ||x|| <= t, t <= 1 - 1e-8, x1 = 1) ends NumericalError after 87 and 107 iterations \
-            where Clarabel certifies PrimalInfeasible in 14 and 25"]
-fn infeasible_at_the_tolerance() {
-    both("sum x = -1e-8", &simplex(-1e-8), Status::PrimalInfeasible);
-    both(
-        "ball radius 1 - 1e-8",
-        &tight_ball(1.0 - 1e-8),
-        Status::PrimalInfeasible,
-    );
-}
 
 /// `minimize -x` over `0 <= x <= 1e10`: either the optimum -1e10 to the
 /// tolerance or a status that is not a solution (with the dual residual

@@ -242,6 +242,26 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
         }
     }
 
+    /// Sets the static regularization to `eps` on every diagonal entry
+    /// (`+eps` on the primal rows, `-eps` on the others), keeping the
+    /// unregularized values that refinement works against.
+    pub fn set_static_regularization(&mut self, eps: F) {
+        let n = self.pat.dims.n;
+        self.eps = eps;
+        for ((w, &i), t) in self
+            .pat
+            .kkt_colptr
+            .windows(2)
+            .zip(self.pat.perm)
+            .zip(self.diag_true.iter())
+        {
+            // the column ends with its diagonal
+            if let Some(v) = w[1].checked_sub(1).and_then(|s| self.kval.get_mut(s)) {
+                *v = if i < n { *t + eps } else { *t - eps };
+            }
+        }
+    }
+
     /// Factors; `None` on a non-finite pivot.
     pub fn factor(&mut self, dyn_eps: F, dyn_delta: F) -> Option<usize> {
         let n = self.pat.dims.n;

@@ -291,13 +291,51 @@ struct Measures<F> {
     /// Normalized `q'x` and `max(||Px||, ||Ax + s||)` for dual infeasibility.
     qx_n: F,
     dinf: F,
+    /// `b'z` and `q'x` of the rays as they are (not normalized).
+    bz: F,
+    qx: F,
     ktratio: F,
 }
 
-/// The tau denominator is evaluated in its positive form when the usual
-/// form comes out non-positive within this fraction of the size of its
-/// terms (cancellation near the optimum).
-const TAU_CANCELLATION: f64 = 1e-5;
+/// Refactorizations with a larger static regularization after a
+/// factorization that needed dynamic regularization or broke down.
+const REGULARIZATION_RETRIES: usize = 3;
+/// Growth of the static regularization per retry (from the default 1e-8,
+/// three retries reach 1e-2).
+const REGULARIZATION_GROWTH: f64 = 100.0;
+/// The infeasibility tests without normalization of the ray (Clarabel's)
+/// apply once `kappa / tau` exceeds this multiple of `1 / tol_ktratio`.
+const UNNORMALIZED_KTRATIO: f64 = 1000.0;
+
+/// Factors the KKT matrix. A factorization that replaced pivots by the
+/// dynamic regularization (or met a non-finite one) is an elimination
+/// whose cancellation exceeded the static regularization: near the optimum
+/// the scalings `W'W` spread over 20 orders of magnitude and, in an
+/// ordering that eliminates the multipliers first, the primal pivots are
+/// differences of terms up to `1 / eps`. Such a factor is not a small
+/// perturbation of the matrix and its directions are garbage (|x| of 1e30
+/// and more), so the factorization is retried with a static
+/// regularization grown by [`REGULARIZATION_GROWTH`], up to
+/// [`REGULARIZATION_RETRIES`] times; iterative refinement works against
+/// the unregularized matrix. The caller restores the base regularization.
+fn factor_regularized<F: Float>(kkt: &mut Kkt<'_, '_, F>, st: &Settings<F>) -> Option<usize> {
+    let mut result = kkt.factor(
+        st.dynamic_regularization_eps,
+        st.dynamic_regularization_delta,
+    );
+    for _ in 0..REGULARIZATION_RETRIES {
+        if result.is_some_and(|c| c == 0) {
+            break;
+        }
+        let eps = kkt.eps * F::from_f64(REGULARIZATION_GROWTH);
+        kkt.set_static_regularization(eps);
+        result = kkt.factor(
+            st.dynamic_regularization_eps,
+            st.dynamic_regularization_delta,
+        );
+    }
+    result
+}
 
 /// Solves one conic program over a precomputed KKT pattern.
 ///
@@ -524,10 +562,8 @@ fn run<F: Float, O: ConicObserver<F>>(
         st.static_regularization_proportional,
     );
     kkt.identity_cones();
-    kkt.factor(
-        st.dynamic_regularization_eps,
-        st.dynamic_regularization_delta,
-    )?;
+    let base_eps = kkt.eps;
+    factor_regularized(&mut kkt, st)?;
     if dims.nnz_p > 0 {
         for (r, q) in rhs.iter_mut().zip(qs) {
             *r = -*q;
@@ -625,6 +661,8 @@ fn run<F: Float, O: ConicObserver<F>>(
             pinf,
             qx_n,
             dinf,
+            bz: bz / cscale,
+            qx: qx / cscale,
             ktratio: kappa / tau,
         };
         let finite = [pcost, dcost, res_primal, res_dual, tau, kappa, rtau]
@@ -665,15 +703,13 @@ fn run<F: Float, O: ConicObserver<F>>(
         iter += 1;
 
         // ---- scaling and factorization -------------------------------------------
+        if kkt.eps != base_eps {
+            kkt.set_static_regularization(base_eps);
+        }
         let mut ok = cones.update_scaling(s.get(p..)?, z.get(p..)?, w, eta, lambda);
         if ok {
             kkt.update_cones(&cones, w, eta);
-            ok = kkt
-                .factor(
-                    st.dynamic_regularization_eps,
-                    st.dynamic_regularization_delta,
-                )
-                .is_some();
+            ok = factor_regularized(&mut kkt, st).is_some();
         }
         if !ok {
             status = check_termination(&meas, st, true)
@@ -729,10 +765,10 @@ fn run<F: Float, O: ConicObserver<F>>(
                     -(dot(px, x1) + dot(px, x1)) / tau,
                 ];
                 tau_den = terms.iter().fold(zero, |a, t| a + *t);
-                let size = terms.iter().fold(zero, |a, t| a + t.abs());
-                if !(tau_den > zero) && tau_den.abs() <= F::from_f64(TAU_CANCELLATION) * size {
-                    // near the optimum the terms above cancel to rounding;
-                    // the same value in the form the KKT system makes
+                if !(tau_den > zero) {
+                    // near the optimum the terms above cancel, to rounding
+                    // or to the accuracy of the solve for (x1, z1); the
+                    // same value in the form the KKT system makes
                     // positive: kappa / tau + |W z1|^2 + (x1 - x/tau)' P (x1 - x/tau)
                     let wz = zt3.get_mut(p..)?;
                     cones.mul_w(w, eta, z1.get(p..)?, wz, false);
@@ -943,6 +979,18 @@ fn check_termination<F: Float>(
             return Some(Status::PrimalInfeasible);
         }
         if me.qx_n < -iabs && me.dinf < -irel * me.qx_n {
+            return Some(Status::DualInfeasible);
+        }
+    }
+    // an infeasibility of the order of the tolerance puts the normalized
+    // b'z (q'x) at the tolerance itself: once kappa / tau leaves no doubt,
+    // the ray as it is (Clarabel's test) decides the sign, the normalized
+    // residual the accuracy of the certificate
+    if me.ktratio > F::from_f64(UNNORMALIZED_KTRATIO) / kt {
+        if me.bz < -iabs && me.pinf < -irel * me.bz_n {
+            return Some(Status::PrimalInfeasible);
+        }
+        if me.qx < -iabs && me.dinf < -irel * me.qx_n {
             return Some(Status::DualInfeasible);
         }
     }
