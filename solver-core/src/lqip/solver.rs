@@ -525,7 +525,8 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize, D: Dynamics<T, 
                     self.xs.polish_multipliers(&self.x, &mut self.rdx),
                     self.us.polish_multipliers(&self.u, &mut self.rdu),
                 );
-                if changed.1.is_some() {
+                // the prediction holds the state bounds: not when they move
+                if changed.1.is_some() && changed.0.is_none() {
                     changed.1 = self.predict_input_sides();
                 }
                 continue;
@@ -545,7 +546,7 @@ impl<T: Float, const NX: usize, const NU: usize, const H: usize, D: Dynamics<T, 
                 info.iterations = iteration + round;
                 return (Some(info), round);
             }
-            if changed.1.is_some() {
+            if changed.1.is_some() && changed.0.is_none() {
                 changed.1 = self.predict_input_sides();
             }
             if changed == (None, None) {
