@@ -9,7 +9,7 @@ use crate::float::Float;
 
 /// The solver of one model with `H` stages (`H = N - 1` inputs), holding
 /// the runtime data, the iterate and all workspace in fixed-size arrays
-/// (usable in a `static`; about `(2 NX^2 + 2 NU NX + 2 NU^2 + 28 NX + 25 NU) H`
+/// (usable in a `static`; about `(2 NX^2 + 2 NU NX + 2 NU^2 + 29 NX + 25 NU) H`
 /// scalars). `D` forms the products with `A` and `B` ([`Dense`] from the
 /// model's arrays, or a generated implementation for a fixed model).
 #[derive(Clone, Debug)]
