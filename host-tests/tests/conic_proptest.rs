@@ -241,6 +241,44 @@ suite! {
         strict_larger_sparse_problems, large_spec, 20;
 }
 
+/// Strict cases from other seeds (2, 4, 5, 7) that broke down before:
+/// dense LPs whose last primal pivots cancel near the optimum (dynamic
+/// regularization made the factor garbage, or a pivot overflowed at the
+/// initial point, where Clarabel ends `NumericalError`), a two-variable
+/// SOCP with the cone scalings at 1e15, a scaled SOCP at 6e6, a cone of
+/// size 32 whose tau denominator came out negative.
+#[test]
+fn former_breakdowns_near_the_optimum() {
+    // seed, n, p, l, q, lp, rank of P, density, scaling
+    #[rustfmt::skip]
+    type Case = (u64, usize, usize, usize, &'static [usize], bool, usize, f64, f64);
+    #[rustfmt::skip]
+    const CASES: [Case; 5] = [
+        (17727681579831678453, 9, 4, 11, &[4, 3, 6], false, 9, 0.5418653964547953, 4.0),
+        (6369841589093277924, 25, 3, 25, &[3], true, 25, 0.9822228151856542, 0.0),
+        (5807106118662765519, 2, 0, 0, &[2, 3, 3], false, 2, 0.7762885114545968, 4.0),
+        (15565871759695386544, 22, 8, 22, &[1], true, 22, 0.9779322001265918, 0.0),
+        (8977804830993395260, 19, 7, 1, &[32], false, 19, 0.6141174443081645, 0.0),
+    ];
+    for (seed, n, p, l, q, lp, p_rank, density, scaling) in CASES {
+        let spec = RandomSpec {
+            seed,
+            n,
+            p,
+            dependent_rows: 0,
+            l,
+            q: q.to_vec(),
+            lp,
+            p_rank,
+            density,
+            scaling,
+        };
+        if let Err(e) = check(&spec, true) {
+            panic!("{e}");
+        }
+    }
+}
+
 /// `minimize 1/2 ||x||^2 + c'x` with each `x_i` in its own cone of size 1
 /// (the half line `x_i >= 0`): `x_i = max(0, -c_i)`.
 #[test]
