@@ -413,6 +413,7 @@ fn run_time_pattern_equals_the_generator_analysis() {
             ("lrow_ptr", ours.lrow_ptr, rp.lrow_ptr),
             ("lrow_col", ours.lrow_col, rp.lrow_col),
             ("lrow_pos", ours.lrow_pos, rp.lrow_pos),
+            ("l_snode", ours.l_snode, rp.l_snode),
         ] {
             assert_eq!(x, y, "case {case}: {name}");
         }

@@ -439,6 +439,11 @@ fn solver_tokens(model: &Model, st: &ScvxStructure) -> TokenStream {
             pat.lrow_pos,
             "Positions of the row index of `L`.",
         ),
+        table(
+            "L_SNODE",
+            pat.l_snode,
+            "Supernode end of each column of `L`.",
+        ),
         table("BOUND_ROW", pat.bound_row, "Eliminated bound rows of `G`."),
         table("BOUND_COL", pat.bound_col, "Variable of each bound row."),
         table("BOUND_NZ", pat.bound_nz, "Entry of `G` of each bound row."),
@@ -580,7 +585,7 @@ fn solver_tokens(model: &Model, st: &ScvxStructure) -> TokenStream {
             kkt_colptr: &KKT_COLPTR, kkt_rowval: &KKT_ROWVAL,
             p_map: &P_MAP, a_map: &A_MAP, g_map: &G_MAP, diag_map: &DIAG_MAP, soc_map: &SOC_MAP,
             l_colptr: &L_COLPTR, l_rowval: &L_ROWVAL,
-            lrow_ptr: &LROW_PTR, lrow_col: &LROW_COL, lrow_pos: &LROW_POS,
+            lrow_ptr: &LROW_PTR, lrow_col: &LROW_COL, lrow_pos: &LROW_POS, l_snode: &L_SNODE,
             bound_row: &BOUND_ROW, bound_col: &BOUND_COL, bound_nz: &BOUND_NZ,
         };
         /// The subproblem pattern.
@@ -592,7 +597,7 @@ fn solver_tokens(model: &Model, st: &ScvxStructure) -> TokenStream {
                 kkt_colptr: &KKT_COLPTR, kkt_rowval: &KKT_ROWVAL,
                 p_map: &P_MAP, a_map: &A_MAP, g_map: &G_MAP, diag_map: &DIAG_MAP, soc_map: &SOC_MAP,
                 l_colptr: &L_COLPTR, l_rowval: &L_ROWVAL,
-                lrow_ptr: &LROW_PTR, lrow_col: &LROW_COL, lrow_pos: &LROW_POS,
+                lrow_ptr: &LROW_PTR, lrow_col: &LROW_COL, lrow_pos: &LROW_POS, l_snode: &L_SNODE,
                 bound_row: &BOUND_ROW, bound_col: &BOUND_COL, bound_nz: &BOUND_NZ,
             },
             p_colptr: &SUB_P_COLPTR, p_rowval: &SUB_P_ROWVAL,

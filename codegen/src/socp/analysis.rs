@@ -21,7 +21,9 @@
 
 use super::error::SocpError;
 use super::problem::{Csc, SocpProblem};
-use solver_core::conic::{ConicDims, KktPattern, NO_PARENT};
+use solver_core::conic::{
+    ConicDims, KktPattern, NO_PARENT, blocks_pay, factor_multiply_adds, fundamental_supernodes,
+};
 
 /// How the KKT matrix is ordered before factorization.
 #[derive(Clone, Debug, PartialEq, Eq, Default)]
@@ -56,6 +58,7 @@ pub struct KktAnalysis {
     lrow_ptr: Vec<usize>,
     lrow_col: Vec<usize>,
     lrow_pos: Vec<usize>,
+    l_snode: Vec<usize>,
     bound_row: Vec<usize>,
     bound_col: Vec<usize>,
     bound_nz: Vec<usize>,
@@ -345,6 +348,11 @@ pub fn analyze_with_options(
             next[r] += 1;
         }
     }
+    let mut l_snode = vec![0usize; nk];
+    fundamental_supernodes(&l_colptr, &l_rowval, &mut l_snode);
+    if !blocks_pay(&l_colptr) {
+        l_snode.clear();
+    }
 
     // Back to `[x; y; z]` numbering.
     let perm = perm.iter().map(|&c| to_full[c]).collect::<Vec<_>>();
@@ -394,6 +402,7 @@ pub fn analyze_with_options(
         lrow_ptr,
         lrow_col,
         lrow_pos,
+        l_snode,
         bound_row,
         bound_col,
         bound_nz,
@@ -520,6 +529,7 @@ impl KktAnalysis {
             lrow_ptr: &self.lrow_ptr,
             lrow_col: &self.lrow_col,
             lrow_pos: &self.lrow_pos,
+            l_snode: &self.l_snode,
             bound_row: &self.bound_row,
             bound_col: &self.bound_col,
             bound_nz: &self.bound_nz,
@@ -534,13 +544,7 @@ impl KktAnalysis {
     /// Multiply-add pairs of one numeric `L D L'` factorization,
     /// `sum_j c_j (c_j + 1) / 2` over the column counts `c_j` of `L`.
     pub fn factor_multiply_adds(&self) -> usize {
-        self.l_colptr
-            .windows(2)
-            .map(|w| {
-                let c = w[1] - w[0];
-                c * (c + 1) / 2
-            })
-            .sum()
+        factor_multiply_adds(&self.l_colptr)
     }
 }
 

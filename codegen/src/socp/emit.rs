@@ -422,6 +422,8 @@ pub fn emit_lib(
     let lrow_ptr = usize_array(pat.lrow_ptr);
     let lrow_col = usize_array(pat.lrow_col);
     let lrow_pos = usize_array(pat.lrow_pos);
+    let l_snode = usize_array(pat.l_snode);
+    let snode_len = Literal::usize_unsuffixed(pat.l_snode.len());
     let bound_row = usize_array(pat.bound_row);
     let bound_col = usize_array(pat.bound_col);
     let bound_nz = usize_array(pat.bound_nz);
@@ -610,6 +612,8 @@ pub fn emit_lib(
         pub const LROW_COL: [usize; NNZ_L] = #lrow_col;
         /// Position in `L_ROWVAL` of each entry of the row-wise index of `L`.
         pub const LROW_POS: [usize; NNZ_L] = #lrow_pos;
+        /// End (exclusive) of the supernode of each column of `L`.
+        pub const L_SNODE: [usize; #snode_len] = #l_snode;
         /// Eliminated bound rows (rows of `G`).
         pub const BOUND_ROW: [usize; NB] = #bound_row;
         /// Variable of each bound row ([`NO_PARENT`] for an empty row).
@@ -665,6 +669,7 @@ pub fn emit_lib(
             lrow_ptr: &LROW_PTR,
             lrow_col: &LROW_COL,
             lrow_pos: &LROW_POS,
+            l_snode: &L_SNODE,
             bound_row: &BOUND_ROW,
             bound_col: &BOUND_COL,
             bound_nz: &BOUND_NZ,

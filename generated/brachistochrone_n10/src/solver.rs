@@ -280,6 +280,8 @@ pub static LROW_POS: [usize; 474] = [
     367, 371, 376, 381, 386, 390, 395, 400, 405, 409, 414, 419, 424, 428, 433, 438, 443, 447, 451,
     457, 462, 466, 469, 471, 33, 35, 39, 42, 46, 56, 452, 458, 463, 467, 470, 472, 473,
 ];
+///Supernode end of each column of `L`.
+pub static L_SNODE: [usize; 0] = [];
 ///Eliminated bound rows of `G`.
 pub static BOUND_ROW: [usize; 0] = [];
 ///Variable of each bound row.
@@ -411,6 +413,7 @@ pub static KKT: KktPattern<'static> = KktPattern {
     lrow_ptr: &LROW_PTR,
     lrow_col: &LROW_COL,
     lrow_pos: &LROW_POS,
+    l_snode: &L_SNODE,
     bound_row: &BOUND_ROW,
     bound_col: &BOUND_COL,
     bound_nz: &BOUND_NZ,
@@ -436,6 +439,7 @@ pub static PATTERN: SubproblemPattern<'static> = SubproblemPattern {
         lrow_ptr: &LROW_PTR,
         lrow_col: &LROW_COL,
         lrow_pos: &LROW_POS,
+        l_snode: &L_SNODE,
         bound_row: &BOUND_ROW,
         bound_col: &BOUND_COL,
         bound_nz: &BOUND_NZ,

@@ -1128,6 +1128,8 @@ pub static LROW_POS: [usize; 2064] = [
     1990, 1995, 1999, 2004, 2009, 2014, 2018, 2023, 2028, 2033, 2037, 2041, 2047, 2052, 2056, 2059,
     2061, 33, 35, 39, 42, 46, 56, 2042, 2048, 2053, 2057, 2060, 2062, 2063,
 ];
+///Supernode end of each column of `L`.
+pub static L_SNODE: [usize; 0] = [];
 ///Eliminated bound rows of `G`.
 pub static BOUND_ROW: [usize; 0] = [];
 ///Variable of each bound row.
@@ -1439,6 +1441,7 @@ pub static KKT: KktPattern<'static> = KktPattern {
     lrow_ptr: &LROW_PTR,
     lrow_col: &LROW_COL,
     lrow_pos: &LROW_POS,
+    l_snode: &L_SNODE,
     bound_row: &BOUND_ROW,
     bound_col: &BOUND_COL,
     bound_nz: &BOUND_NZ,
@@ -1464,6 +1467,7 @@ pub static PATTERN: SubproblemPattern<'static> = SubproblemPattern {
         lrow_ptr: &LROW_PTR,
         lrow_col: &LROW_COL,
         lrow_pos: &LROW_POS,
+        l_snode: &L_SNODE,
         bound_row: &BOUND_ROW,
         bound_col: &BOUND_COL,
         bound_nz: &BOUND_NZ,

@@ -323,6 +323,8 @@ pub static LROW_POS: [usize; 653] = [
     188, 195, 204, 212, 219, 227, 231, 233, 237, 246, 250, 284, 580, 589, 597, 607, 616, 624, 631,
     637, 642, 646, 649, 651, 652,
 ];
+///Supernode end of each column of `L`.
+pub static L_SNODE: [usize; 0] = [];
 ///Eliminated bound rows of `G`.
 pub static BOUND_ROW: [usize; 0] = [];
 ///Variable of each bound row.
@@ -474,6 +476,7 @@ pub static KKT: KktPattern<'static> = KktPattern {
     lrow_ptr: &LROW_PTR,
     lrow_col: &LROW_COL,
     lrow_pos: &LROW_POS,
+    l_snode: &L_SNODE,
     bound_row: &BOUND_ROW,
     bound_col: &BOUND_COL,
     bound_nz: &BOUND_NZ,
@@ -499,6 +502,7 @@ pub static PATTERN: SubproblemPattern<'static> = SubproblemPattern {
         lrow_ptr: &LROW_PTR,
         lrow_col: &LROW_COL,
         lrow_pos: &LROW_POS,
+        l_snode: &L_SNODE,
         bound_row: &BOUND_ROW,
         bound_col: &BOUND_COL,
         bound_nz: &BOUND_NZ,

@@ -1816,6 +1816,8 @@ pub const LROW_POS: [usize; NNZ_L] = [
     5055, 5071, 5086, 5100, 5113, 5125, 5136, 5146, 5155, 5163, 5170, 5176, 5181, 5185, 5188, 5190,
     5191,
 ];
+/// End (exclusive) of the supernode of each column of `L`.
+pub const L_SNODE: [usize; 0] = [];
 /// Eliminated bound rows (rows of `G`).
 pub const BOUND_ROW: [usize; NB] = [];
 /// Variable of each bound row ([`NO_PARENT`] for an empty row).
@@ -2576,6 +2578,7 @@ pub const PATTERN: KktPattern<'static> = KktPattern {
     lrow_ptr: &LROW_PTR,
     lrow_col: &LROW_COL,
     lrow_pos: &LROW_POS,
+    l_snode: &L_SNODE,
     bound_row: &BOUND_ROW,
     bound_col: &BOUND_COL,
     bound_nz: &BOUND_NZ,

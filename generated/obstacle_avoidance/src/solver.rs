@@ -1046,6 +1046,8 @@ pub static LROW_POS: [usize; 3002] = [
     2505, 2536, 2566, 2595, 2623, 2650, 2676, 2701, 2725, 2748, 2770, 2791, 2811, 2830, 2848, 2865,
     2881, 2896, 2910, 2923, 2935, 2946, 2956, 2965, 2973, 2980, 2986, 2991, 2995, 2998, 3000, 3001,
 ];
+///Supernode end of each column of `L`.
+pub static L_SNODE: [usize; 0] = [];
 ///Eliminated bound rows of `G`.
 pub static BOUND_ROW: [usize; 0] = [];
 ///Variable of each bound row.
@@ -1495,6 +1497,7 @@ pub static KKT: KktPattern<'static> = KktPattern {
     lrow_ptr: &LROW_PTR,
     lrow_col: &LROW_COL,
     lrow_pos: &LROW_POS,
+    l_snode: &L_SNODE,
     bound_row: &BOUND_ROW,
     bound_col: &BOUND_COL,
     bound_nz: &BOUND_NZ,
@@ -1520,6 +1523,7 @@ pub static PATTERN: SubproblemPattern<'static> = SubproblemPattern {
         lrow_ptr: &LROW_PTR,
         lrow_col: &LROW_COL,
         lrow_pos: &LROW_POS,
+        l_snode: &L_SNODE,
         bound_row: &BOUND_ROW,
         bound_col: &BOUND_COL,
         bound_nz: &BOUND_NZ,

@@ -371,6 +371,8 @@ pub static LROW_POS: [usize; 741] = [
     648, 661, 673, 684, 694, 703, 711, 718, 724, 729, 733, 736, 738, 280, 287, 370, 377, 534, 535,
     540, 621, 628, 639, 649, 662, 674, 685, 695, 704, 712, 719, 725, 730, 734, 737, 739, 740,
 ];
+///Supernode end of each column of `L`.
+pub static L_SNODE: [usize; 0] = [];
 ///Eliminated bound rows of `G`.
 pub static BOUND_ROW: [usize; 0] = [];
 ///Variable of each bound row.
@@ -547,6 +549,7 @@ pub static KKT: KktPattern<'static> = KktPattern {
     lrow_ptr: &LROW_PTR,
     lrow_col: &LROW_COL,
     lrow_pos: &LROW_POS,
+    l_snode: &L_SNODE,
     bound_row: &BOUND_ROW,
     bound_col: &BOUND_COL,
     bound_nz: &BOUND_NZ,
@@ -572,6 +575,7 @@ pub static PATTERN: SubproblemPattern<'static> = SubproblemPattern {
         lrow_ptr: &LROW_PTR,
         lrow_col: &LROW_COL,
         lrow_pos: &LROW_POS,
+        l_snode: &L_SNODE,
         bound_row: &BOUND_ROW,
         bound_col: &BOUND_COL,
         bound_nz: &BOUND_NZ,

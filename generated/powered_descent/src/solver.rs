@@ -868,6 +868,8 @@ pub static LROW_POS: [usize; 2221] = [
     1982, 2001, 2019, 2036, 2052, 2068, 2084, 2100, 2115, 2129, 2142, 2154, 2165, 2175, 2184, 2192,
     2199, 2205, 2210, 2214, 2217, 2219, 2220,
 ];
+///Supernode end of each column of `L`.
+pub static L_SNODE: [usize; 0] = [];
 ///Eliminated bound rows of `G`.
 pub static BOUND_ROW: [usize; 0] = [];
 ///Variable of each bound row.
@@ -1168,6 +1170,7 @@ pub static KKT: KktPattern<'static> = KktPattern {
     lrow_ptr: &LROW_PTR,
     lrow_col: &LROW_COL,
     lrow_pos: &LROW_POS,
+    l_snode: &L_SNODE,
     bound_row: &BOUND_ROW,
     bound_col: &BOUND_COL,
     bound_nz: &BOUND_NZ,
@@ -1193,6 +1196,7 @@ pub static PATTERN: SubproblemPattern<'static> = SubproblemPattern {
         lrow_ptr: &LROW_PTR,
         lrow_col: &LROW_COL,
         lrow_pos: &LROW_POS,
+        l_snode: &L_SNODE,
         bound_row: &BOUND_ROW,
         bound_col: &BOUND_COL,
         bound_nz: &BOUND_NZ,

@@ -658,6 +658,8 @@ pub const LROW_POS: [usize; NNZ_L] = [
     1714, 1720, 1725, 1729, 1732, 1734, 3, 1445, 1485, 1488, 1491, 1495, 1506, 1674, 1682, 1691,
     1700, 1708, 1715, 1721, 1726, 1730, 1733, 1735, 1736,
 ];
+/// End (exclusive) of the supernode of each column of `L`.
+pub const L_SNODE: [usize; 0] = [];
 /// Eliminated bound rows (rows of `G`).
 pub const BOUND_ROW: [usize; NB] = [];
 /// Variable of each bound row ([`NO_PARENT`] for an empty row).
@@ -1025,6 +1027,7 @@ pub const PATTERN: KktPattern<'static> = KktPattern {
     lrow_ptr: &LROW_PTR,
     lrow_col: &LROW_COL,
     lrow_pos: &LROW_POS,
+    l_snode: &L_SNODE,
     bound_row: &BOUND_ROW,
     bound_col: &BOUND_COL,
     bound_nz: &BOUND_NZ,

@@ -1404,6 +1404,8 @@ pub static LROW_POS: [usize; 3752] = [
     67, 69, 98, 108, 3318, 3335, 3351, 3366, 3380, 3393, 3405, 3417, 3428, 3438, 3447, 3615, 3631,
     3646, 3660, 3673, 3685, 3696, 3706, 3715, 3723, 3730, 3736, 3741, 3745, 3748, 3750, 3751,
 ];
+///Supernode end of each column of `L`.
+pub static L_SNODE: [usize; 0] = [];
 ///Eliminated bound rows of `G`.
 pub static BOUND_ROW: [usize; 0] = [];
 ///Variable of each bound row.
@@ -1858,6 +1860,7 @@ pub static KKT: KktPattern<'static> = KktPattern {
     lrow_ptr: &LROW_PTR,
     lrow_col: &LROW_COL,
     lrow_pos: &LROW_POS,
+    l_snode: &L_SNODE,
     bound_row: &BOUND_ROW,
     bound_col: &BOUND_COL,
     bound_nz: &BOUND_NZ,
@@ -1883,6 +1886,7 @@ pub static PATTERN: SubproblemPattern<'static> = SubproblemPattern {
         lrow_ptr: &LROW_PTR,
         lrow_col: &LROW_COL,
         lrow_pos: &LROW_POS,
+        l_snode: &L_SNODE,
         bound_row: &BOUND_ROW,
         bound_col: &BOUND_COL,
         bound_nz: &BOUND_NZ,

@@ -38,7 +38,10 @@ mod pattern;
 mod settings;
 mod solver;
 
-pub use pattern::{ConicDims, CscRef, KktPattern, NO_PARENT, PatternError};
+pub use pattern::{
+    ConicDims, CscRef, KktPattern, MIN_BLOCKED_MULTIPLY_ADDS, NO_PARENT, PatternError, blocks_pay,
+    factor_multiply_adds, fundamental_supernodes,
+};
 pub use settings::Settings;
 pub use solver::{
     ConicObserver, Info, IterationRecord, NoObserver, Problem, SolutionMut, Status, solve,

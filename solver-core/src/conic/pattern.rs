@@ -182,6 +182,11 @@ impl ConicDims {
 /// roots). For the up-looking numeric factorization, row `k` of `L` lists its
 /// column indices (ascending) in `lrow_col[lrow_ptr[k]..lrow_ptr[k+1]]` and,
 /// at the same positions, where that entry sits in `l_rowval` (`lrow_pos`).
+/// `l_snode[j]` is the end (exclusive) of the supernode holding column `j`:
+/// columns `j..l_snode[j]` form a dense lower triangle on top of one shared
+/// set of rows, which the factorization processes as blocks. An empty
+/// `l_snode` factors column by column (cheaper for small factors, where the
+/// lookups cost more than the blocks save).
 #[derive(Clone, Copy, Debug)]
 pub struct KktPattern<'a> {
     /// Dimensions and counts.
@@ -218,6 +223,8 @@ pub struct KktPattern<'a> {
     pub lrow_col: &'a [usize],
     /// Position in `l_rowval` of each entry in the row-wise index of `L`.
     pub lrow_pos: &'a [usize],
+    /// End (exclusive) of the supernode of each column of `L`, or empty.
+    pub l_snode: &'a [usize],
     /// Eliminated bound rows (rows of `G`, increasing, all below `dims.l`).
     pub bound_row: &'a [usize],
     /// Variable of each bound row ([`NO_PARENT`] for an empty row).
@@ -354,6 +361,20 @@ impl KktPattern<'_> {
                 return Err(PatternError::NotUpperTriangular);
             }
         }
+        if !self.l_snode.is_empty() && self.l_snode.len() != nk {
+            return Err(PatternError::Length);
+        }
+        for (j, &e) in self.l_snode.iter().enumerate() {
+            if e <= j || e > nk {
+                return Err(PatternError::Mismatch);
+            }
+            if e > j + 1
+                && (self.l_snode.get(j + 1) != Some(&e)
+                    || !supernode_link(self.l_colptr, self.l_rowval, j))
+            {
+                return Err(PatternError::Mismatch);
+            }
+        }
         let lr = CscRef {
             nrows: nk,
             ncols: nk,
@@ -380,4 +401,61 @@ impl KktPattern<'_> {
         }
         Ok(())
     }
+}
+
+/// True when column `j` of the factor pattern is row `j + 1` followed by
+/// exactly the rows of column `j + 1`, so the two columns share one
+/// supernode.
+fn supernode_link(l_colptr: &[usize], l_rowval: &[usize], j: usize) -> bool {
+    let (Some(&a), Some(&b), Some(&c)) =
+        (l_colptr.get(j), l_colptr.get(j + 1), l_colptr.get(j + 2))
+    else {
+        return false;
+    };
+    match (l_rowval.get(a..b), l_rowval.get(b..c)) {
+        (Some(this), Some(next)) => this.split_first() == Some((&(j + 1), next)),
+        _ => false,
+    }
+}
+
+/// Fundamental supernodes of a factor pattern (column pointers and sorted
+/// row indices): `snode[j]` receives the end (exclusive) of the supernode
+/// holding column `j`, a maximal run of columns in which each column is the
+/// next one plus that column's own row.
+pub fn fundamental_supernodes(l_colptr: &[usize], l_rowval: &[usize], snode: &mut [usize]) {
+    let nk = snode.len();
+    let mut end = nk;
+    for (j, s) in snode.iter_mut().enumerate().rev() {
+        if j + 1 < nk && !supernode_link(l_colptr, l_rowval, j) {
+            end = j + 1;
+        }
+        *s = end;
+    }
+}
+
+/// Multiply-adds of one numeric factorization with the factor column
+/// pointers `l_colptr` (a column with `c` entries costs `c (c + 1) / 2`).
+pub fn factor_multiply_adds(l_colptr: &[usize]) -> usize {
+    l_colptr
+        .windows(2)
+        .map(|w| {
+            let c = w[1].saturating_sub(w[0]);
+            c * (c + 1) / 2
+        })
+        .sum()
+}
+
+/// Smallest factorization (multiply-adds) that walks its supernodes as
+/// blocks. Below it the per-entry lookups and the short blocks cost more
+/// than they save; measured in instructions per solve: `three_link_arm`
+/// (21 k multiply-adds) 3.4% and `obstacle_avoidance` (26 k) 0.7% slower
+/// blocked, `target_tracking` (88 k) 1.1%, the race (161 k) 1.5% and
+/// `los_racing` (499 k) 6% faster.
+pub const MIN_BLOCKED_MULTIPLY_ADDS: usize = 50_000;
+
+/// Whether a factor with these column pointers is worth walking by
+/// supernodes (see [`MIN_BLOCKED_MULTIPLY_ADDS`]); when not, the pattern's
+/// `l_snode` is left empty.
+pub fn blocks_pay(l_colptr: &[usize]) -> bool {
+    factor_multiply_adds(l_colptr) >= MIN_BLOCKED_MULTIPLY_ADDS
 }

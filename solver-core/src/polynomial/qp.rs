@@ -21,7 +21,10 @@
 // Index loops follow the sparse-matrix algorithms they implement.
 #![allow(clippy::needless_range_loop)]
 
-use crate::conic::{self, ConicDims, CscRef, KktPattern, NO_PARENT, Problem, SolutionMut};
+use crate::conic::{
+    self, ConicDims, CscRef, KktPattern, NO_PARENT, Problem, SolutionMut, blocks_pay,
+    fundamental_supernodes,
+};
 use crate::float::Float;
 
 use super::PolyError;
@@ -274,15 +277,17 @@ pub fn build_kkt_pattern<'a>(
     }
     let nnz_l = l_colptr[nk];
     // the scratch is free again: the factor's arrays and one pointer array
-    let needed = total_len - scratch.len() + 3 * nnz_l + 2 * (nk + 1);
+    let after = 3 * nnz_l + nk + 2 * (nk + 1);
+    let needed = total_len - scratch.len() + after;
     let needed = needed.max(before);
     let mut rest: &'a mut [usize] = scratch;
-    if rest.len() < 3 * nnz_l + 2 * (nk + 1) {
+    if rest.len() < after {
         return Err(PolyError::Storage(needed));
     }
     let l_rowval = take(&mut rest, nnz_l)?;
     let lrow_col = take(&mut rest, nnz_l)?;
     let lrow_pos = take(&mut rest, nnz_l)?;
+    let l_snode = take(&mut rest, nk)?;
     let next = take(&mut rest, nk + 1)?;
     let mark = take(&mut rest, nk + 1)?;
     next[..nk].copy_from_slice(&l_colptr[..nk]);
@@ -310,6 +315,8 @@ pub fn build_kkt_pattern<'a>(
             next[r] += 1;
         }
     }
+    fundamental_supernodes(l_colptr, l_rowval, l_snode);
+    let l_snode: &[usize] = if blocks_pay(l_colptr) { l_snode } else { &[] };
     let dims = ConicDims {
         n,
         p,
@@ -341,6 +348,7 @@ pub fn build_kkt_pattern<'a>(
         lrow_ptr,
         lrow_col,
         lrow_pos,
+        l_snode,
         bound_row: &[],
         bound_col: &[],
         bound_nz: &[],
