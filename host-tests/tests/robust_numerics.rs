@@ -696,8 +696,8 @@ fn far_bound_1e10_is_not_solved_wrongly() {
 }
 
 #[test]
-#[ignore = "generated vs reference from the absurd guess: the generated solver converges in 30 \
-            iterations to tf = 3.525 (the cold start's optimum is 1.200, a 2.9x worse local \
+#[ignore = "generated vs reference from the absurd guess: the generated solver converges in 135 \
+            iterations to tf = 1.993 (the cold start's optimum is 1.200, a 1.7x worse local \
             solution) while the reference's first subproblem is PrimalInfeasible: the two \
             subproblem formulations differ on a reference far outside the bounds"]
 fn scvx_absurd_guess_obstacle_avoidance() {
