@@ -341,7 +341,7 @@ mod tests {
     /// The pattern of a symmetric `nk x nk` matrix with the given
     /// off-diagonal entries (`(r, c)`, `r < c`) and of its factor, by dense
     /// symbolic elimination.
-    struct Dense {
+    struct Symbolic {
         nk: usize,
         kkt_colptr: Vec<usize>,
         kkt_rowval: Vec<usize>,
@@ -352,7 +352,7 @@ mod tests {
         lrow_pos: Vec<usize>,
     }
 
-    impl Dense {
+    impl Symbolic {
         fn new(nk: usize, entries: &[(usize, usize)]) -> Self {
             let mut a = vec![vec![false; nk]; nk];
             for &(r, c) in entries {
@@ -391,7 +391,7 @@ mod tests {
                 }
                 lrow_ptr.push(lrow_col.len());
             }
-            Dense {
+            Symbolic {
                 nk,
                 kkt_colptr,
                 kkt_rowval,
@@ -443,7 +443,7 @@ mod tests {
         }
     }
 
-    fn factor_with(d: &Dense, snode: &[usize], kval: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    fn factor_with(d: &Symbolic, snode: &[usize], kval: &[f64]) -> (Vec<f64>, Vec<f64>) {
         let nk = d.nk;
         let (mut lx, mut dd, mut dinv, mut y) = (
             vec![0.0; d.l_rowval.len()],
@@ -490,7 +490,7 @@ mod tests {
                     }
                 }
             }
-            let d = Dense::new(nk, &entries);
+            let d = Symbolic::new(nk, &entries);
             let mut snode = vec![0; nk];
             fundamental_supernodes(&d.l_colptr, &d.l_rowval, &mut snode);
             widest = widest.max((0..nk).map(|j| snode[j] - j).max().unwrap_or(0));
@@ -515,10 +515,22 @@ mod tests {
                 }
             }
             let blocked = factor_with(&d, &snode, &kval);
-            let column = factor_with(&d, &singles, &kval);
+            // the column kernel (no map) and a map of single columns
+            let column = factor_with(&d, &[], &kval);
+            let single = factor_with(&d, &singles, &kval);
             let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
             assert_eq!(bits(&blocked.0), bits(&column.0), "L, case {case}");
             assert_eq!(bits(&blocked.1), bits(&column.1), "D, case {case}");
+            assert_eq!(
+                bits(&single.0),
+                bits(&column.0),
+                "L by single columns, case {case}"
+            );
+            assert_eq!(
+                bits(&single.1),
+                bits(&column.1),
+                "D by single columns, case {case}"
+            );
         }
         assert!(
             widest >= 8 && shared >= 20,
