@@ -25,8 +25,10 @@
 //! generator or by a host-side analysis); the runtime never allocates and
 //! never inspects sparsity.
 //!
-//! Entry point: [`solve`]. All memory is supplied by the caller: one float
-//! slice of [`ConicDims::workspace_len`] entries and the output slices in
+//! Entry points: [`solve`], and [`solve_checked`] for a sequence of
+//! problems over one structure checked once ([`CheckedStructure`]). All
+//! memory is supplied by the caller: one float slice of
+//! [`ConicDims::workspace_len`] entries and the output slices in
 //! [`SolutionMut`].
 
 mod cones;
@@ -44,5 +46,6 @@ pub use pattern::{
 };
 pub use settings::Settings;
 pub use solver::{
-    ConicObserver, Info, IterationRecord, NoObserver, Problem, SolutionMut, Status, solve,
+    CheckedStructure, ConicObserver, Info, IterationRecord, NoObserver, Problem, SolutionMut,
+    Status, solve, solve_checked,
 };

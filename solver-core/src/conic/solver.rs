@@ -337,6 +337,101 @@ fn factor_regularized<F: Float>(kkt: &mut Kkt<'_, '_, F>, st: &Settings<F>) -> O
     result
 }
 
+/// A pattern checked once against the sparsity of the problems it solves.
+///
+/// [`solve`] checks the pattern and the data's sparsity on every call,
+/// which is linear in the pattern size. A caller that solves a sequence of
+/// problems with the same structure slices (a successive-convexification
+/// loop, a receding-horizon controller) checks them once with
+/// [`CheckedStructure::new`] and solves with [`solve_checked`], which only
+/// confirms that the problem still borrows those very slices.
+pub struct CheckedStructure<'p, 'a> {
+    pattern: &'p KktPattern<'a>,
+    shape: [*const [usize]; 6],
+    sizes: [usize; 6],
+}
+
+impl<'p, 'a> CheckedStructure<'p, 'a> {
+    /// Checks `pattern` and the sparsity of `problem` against it (the
+    /// values of `problem` are not read).
+    pub fn new<F: Float>(
+        pattern: &'p KktPattern<'a>,
+        problem: &Problem<'_, F>,
+    ) -> Result<Self, PatternError> {
+        check_against_pattern(pattern, problem)?;
+        let (shape, sizes) = structure_of(problem);
+        Ok(Self {
+            pattern,
+            shape,
+            sizes,
+        })
+    }
+
+    /// The checked pattern.
+    pub fn pattern(&self) -> &'p KktPattern<'a> {
+        self.pattern
+    }
+
+    /// Whether `problem` borrows the structure slices that were checked and
+    /// has the same dimensions.
+    fn covers<F: Float>(&self, problem: &Problem<'_, F>) -> bool {
+        let (shape, sizes) = structure_of(problem);
+        sizes == self.sizes
+            && shape
+                .iter()
+                .zip(&self.shape)
+                .all(|(a, b)| core::ptr::eq(*a, *b))
+            && problem.c.len() == self.pattern.dims.n
+            && problem.b.len() == self.pattern.dims.p
+            && problem.h.len() == self.pattern.dims.m
+    }
+}
+
+/// The structure slices (column pointers and row indices of `P`, `A`, `G`)
+/// and the matrix sizes of a problem.
+fn structure_of<F: Float>(pr: &Problem<'_, F>) -> ([*const [usize]; 6], [usize; 6]) {
+    let none: &[usize] = &[];
+    let (pc, pr_, pn) = match &pr.p_upper {
+        Some(p) => (p.colptr, p.rowval, p.nzval.len()),
+        None => (none, none, 0),
+    };
+    (
+        [pc, pr_, pr.a.colptr, pr.a.rowval, pr.g.colptr, pr.g.rowval],
+        [
+            pn,
+            pr.a.nrows,
+            pr.a.ncols,
+            pr.a.nzval.len(),
+            pr.g.nrows,
+            pr.g.nzval.len(),
+        ],
+    )
+}
+
+/// Solves like [`solve`] over a pattern whose structure was checked once.
+///
+/// A problem that does not borrow the checked structure slices is checked
+/// in full, as [`solve`] does, so the result never depends on the caller
+/// keeping that promise.
+pub fn solve_checked<F: Float, O: ConicObserver<F>>(
+    checked: &CheckedStructure<'_, '_>,
+    problem: &Problem<'_, F>,
+    settings: &Settings<F>,
+    work: &mut [F],
+    out: &mut SolutionMut<'_, F>,
+    observer: &mut O,
+) -> Info<F> {
+    let pattern = checked.pattern;
+    if !checked.covers(problem) {
+        return solve(pattern, problem, settings, work, out, observer);
+    }
+    fill(out.x, F::ZERO);
+    fill(out.y, F::ZERO);
+    fill(out.z, F::ZERO);
+    fill(out.s, F::ZERO);
+    solve_unchecked_structure(pattern, problem, settings, work, out, observer)
+}
+
 /// Solves one conic program over a precomputed KKT pattern.
 ///
 /// `work` must hold at least [`ConicDims::workspace_len`](super::ConicDims::workspace_len)
@@ -355,9 +450,26 @@ pub fn solve<F: Float, O: ConicObserver<F>>(
     fill(out.y, F::ZERO);
     fill(out.z, F::ZERO);
     fill(out.s, F::ZERO);
+    if check_against_pattern(pattern, problem).is_err() {
+        return Info::with_status(Status::InvalidInput);
+    }
+    solve_unchecked_structure(pattern, problem, settings, work, out, observer)
+}
+
+/// [`solve`] after the structure check and the zeroing of the outputs:
+/// checks the values and the output and workspace lengths, then runs the
+/// method.
+fn solve_unchecked_structure<F: Float, O: ConicObserver<F>>(
+    pattern: &KktPattern<'_>,
+    problem: &Problem<'_, F>,
+    settings: &Settings<F>,
+    work: &mut [F],
+    out: &mut SolutionMut<'_, F>,
+    observer: &mut O,
+) -> Info<F> {
     let dims = pattern.dims;
     let invalid = Info::with_status(Status::InvalidInput);
-    if check_against_pattern(pattern, problem).is_err() || !data_finite(problem) {
+    if !data_finite(problem) {
         return invalid;
     }
     if out.x.len() < dims.n || out.y.len() < dims.p || out.z.len() < dims.m || out.s.len() < dims.m

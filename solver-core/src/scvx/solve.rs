@@ -770,6 +770,7 @@ pub fn solve<F: Float, M: Model<F>, O: Observer<F>>(
     let mut status = Status::IterationLimit;
     let mut iterations = 0;
     let conic_settings = settings.conic;
+    let mut checked = None;
 
     // the RK4 substeps of the linearization: the setting, doubled each time
     // the accuracy check at convergence finds it too coarse
@@ -975,14 +976,28 @@ pub fn solve<F: Float, M: Model<F>, O: Observer<F>>(
             z: p.oz,
             s: p.os,
         };
-        let info = conic::solve(
-            &pat.kkt,
-            &problem,
-            &conic_settings,
-            p.conic,
-            &mut out,
-            &mut NoObserver,
-        );
+        // the structure slices are the same in every subproblem: checked once
+        if checked.is_none() {
+            checked = conic::CheckedStructure::new(&pat.kkt, &problem).ok();
+        }
+        let info = match &checked {
+            Some(c) => conic::solve_checked(
+                c,
+                &problem,
+                &conic_settings,
+                p.conic,
+                &mut out,
+                &mut NoObserver,
+            ),
+            None => conic::solve(
+                &pat.kkt,
+                &problem,
+                &conic_settings,
+                p.conic,
+                &mut out,
+                &mut NoObserver,
+            ),
+        };
         if !info.status.is_solved() {
             observer.on_phase(Phase::Done);
             status = Status::SubproblemFailure(info.status);
