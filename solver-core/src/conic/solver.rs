@@ -408,6 +408,15 @@ fn structure_of<F: Float>(pr: &Problem<'_, F>) -> ([*const [usize]; 6], [usize; 
     )
 }
 
+impl<F: Float> SolutionMut<'_, F> {
+    /// Zeroes every output, so a failed solve leaves no stale answer.
+    fn clear(&mut self) {
+        for v in [&mut *self.x, &mut *self.y, &mut *self.z, &mut *self.s] {
+            fill(v, F::ZERO);
+        }
+    }
+}
+
 /// Solves like [`solve`] over a pattern whose structure was checked once.
 ///
 /// A problem that does not borrow the checked structure slices is checked
@@ -425,10 +434,7 @@ pub fn solve_checked<F: Float, O: ConicObserver<F>>(
     if !checked.covers(problem) {
         return solve(pattern, problem, settings, work, out, observer);
     }
-    fill(out.x, F::ZERO);
-    fill(out.y, F::ZERO);
-    fill(out.z, F::ZERO);
-    fill(out.s, F::ZERO);
+    out.clear();
     solve_unchecked_structure(pattern, problem, settings, work, out, observer)
 }
 
@@ -446,10 +452,7 @@ pub fn solve<F: Float, O: ConicObserver<F>>(
     out: &mut SolutionMut<'_, F>,
     observer: &mut O,
 ) -> Info<F> {
-    fill(out.x, F::ZERO);
-    fill(out.y, F::ZERO);
-    fill(out.z, F::ZERO);
-    fill(out.s, F::ZERO);
+    out.clear();
     if check_against_pattern(pattern, problem).is_err() {
         return Info::with_status(Status::InvalidInput);
     }
