@@ -25,11 +25,6 @@ fn main() -> ! {
         hprintln!("x {} {:#x}", i, v.to_bits());
     }
     hprintln!("end-result");
-    hprintln!("storage_bytes {}", case::STORAGE_BYTES);
-    hprintln!("stack_bytes {}", stack.bytes);
-    hprintln!("stack_probe {} {}", harness::PROBE_BYTES, probe.bytes);
-    hprintln!("systick {} {}", ticking, stack.ticks);
-    hprintln!("stack_available {}", stack.available);
-    hprintln!("stack_exhausted {}", stack.exhausted);
+    harness::print_measurements(case::STORAGE_BYTES, ticking, &probe, &stack);
     harness::exit(info.status.is_solved() && !stack.exhausted)
 }

@@ -40,11 +40,6 @@ fn main() -> ! {
         );
     }
     hprintln!("steps {}", closed_loop::STEPS);
-    hprintln!("storage_bytes {}", case::STORAGE_BYTES);
-    hprintln!("stack_bytes {}", stack.bytes);
-    hprintln!("stack_probe {} {}", harness::PROBE_BYTES, probe.bytes);
-    hprintln!("systick {} {}", ticking, stack.ticks);
-    hprintln!("stack_available {}", stack.available);
-    hprintln!("stack_exhausted {}", stack.exhausted);
+    harness::print_measurements(case::STORAGE_BYTES, ticking, &probe, &stack);
     harness::exit(status == "Solved" && !stack.exhausted)
 }

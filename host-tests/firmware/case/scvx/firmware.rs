@@ -34,12 +34,7 @@ fn main() -> ! {
         hprintln!("u {} {:#x}", i, v.to_bits());
     }
     hprintln!("end-result");
-    hprintln!("storage_bytes {}", case::solver::SOLVER_BYTES);
-    hprintln!("stack_bytes {}", stack.bytes);
-    hprintln!("stack_probe {} {}", harness::PROBE_BYTES, probe.bytes);
-    hprintln!("systick {} {}", ticking, stack.ticks);
-    hprintln!("stack_available {}", stack.available);
-    hprintln!("stack_exhausted {}", stack.exhausted);
+    harness::print_measurements(case::solver::SOLVER_BYTES, ticking, &probe, &stack);
     let converged = summary.status.as_str() == "Converged";
     harness::exit(converged && !stack.exhausted)
 }

@@ -206,6 +206,19 @@ pub fn ticks() -> u64 {
     }
 }
 
+/// Prints the measurement lines that follow `end-result` in every case:
+/// the solver's storage, the stack used by the measured solve, the probe
+/// check of the stack measurement, whether SysTick ran and its ticks, the
+/// stack available and whether it was exhausted.
+pub fn print_measurements(storage_bytes: usize, ticking: bool, probe: &Usage, stack: &Usage) {
+    hprintln!("storage_bytes {}", storage_bytes);
+    hprintln!("stack_bytes {}", stack.bytes);
+    hprintln!("stack_probe {} {}", PROBE_BYTES, probe.bytes);
+    hprintln!("systick {} {}", ticking, stack.ticks);
+    hprintln!("stack_available {}", stack.available);
+    hprintln!("stack_exhausted {}", stack.exhausted);
+}
+
 /// Ends the run: exit status 0 when `ok`, 1 otherwise (QEMU with
 /// `-semihosting-config enable=on` turns this into its process status).
 pub fn exit(ok: bool) -> ! {
