@@ -664,9 +664,27 @@ fn run<F: Float, O: ConicObserver<F>>(
         }
     };
 
+    // Norms in unscaled units. Without equilibration every scaling is 1 and
+    // the plain norm is the same number, without a division per entry.
+    let unit = dsc.iter().chain(esc.iter()).all(|&d| d == one);
+    let unscaled = |v: &[F], d: &[F]| {
+        if unit {
+            norm_inf(v)
+        } else {
+            norm_inf_unscaled(v, d)
+        }
+    };
+    let scaled = |v: &[F], d: &[F]| {
+        if unit {
+            norm_inf(v)
+        } else {
+            norm_inf_scaled(v, d)
+        }
+    };
+
     // unscaled norms of the data for the relative residuals
-    let norm_q = norm_inf_unscaled(qs, dsc) / cscale;
-    let norm_b = norm_inf_unscaled(bh, esc);
+    let norm_q = unscaled(qs, dsc) / cscale;
+    let norm_b = unscaled(bh, esc);
 
     // ---- KKT assembly and initial point ------------------------------------------
     kkt.assemble(
@@ -739,29 +757,29 @@ fn run<F: Float, O: ConicObserver<F>>(
         let dcost = (-half * xpx * itau * itau - bz * itau) / cscale;
         let gap_abs = (pcost - dcost).abs();
         let gap_rel = gap_abs / one.max(pcost.abs().min(dcost.abs()));
-        let norm_x = norm_inf_scaled(x, dsc) * itau;
-        let norm_s = norm_inf_unscaled(s, esc) * itau;
-        let res_primal = norm_inf_unscaled(rz, esc) * itau / one.max(norm_b + norm_x + norm_s);
+        let xn = scaled(x, dsc);
+        let norm_x = xn * itau;
+        let norm_s = unscaled(s, esc) * itau;
+        let res_primal = unscaled(rz, esc) * itau / one.max(norm_b + norm_x + norm_s);
         // relative to the terms of the dual equation P x + A'y + G'z + q
         // (not to |x|, which would let a far bound hide a dual residual)
-        let norm_px = norm_inf_unscaled(px, dsc) * itau / cscale;
-        let norm_atz = norm_inf_unscaled(xt, dsc) * itau / cscale;
-        let res_dual =
-            norm_inf_unscaled(rx, dsc) * itau / cscale / one.max(norm_q + norm_px + norm_atz);
+        let pxr = unscaled(px, dsc);
+        let atzr = unscaled(xt, dsc);
+        let norm_px = pxr * itau / cscale;
+        let norm_atz = atzr * itau / cscale;
+        let res_dual = unscaled(rx, dsc) * itau / cscale / one.max(norm_q + norm_px + norm_atz);
         // infeasibility measures (homogeneous in the rays)
-        let zn = norm_inf_scaled(z, esc) / cscale;
+        let zn = scaled(z, esc) / cscale;
         let (bz_n, pinf) = if zn > zero {
-            (bz / cscale / zn, norm_inf_unscaled(xt, dsc) / cscale / zn)
+            (bz / cscale / zn, atzr / cscale / zn)
         } else {
             (zero, zero)
         };
-        let xn = norm_inf_scaled(x, dsc);
-        copy(rz, zt3);
-        axpy(tau, bh, zt3);
         let (qx_n, dinf) = if xn > zero {
-            let pxn = norm_inf_unscaled(px, dsc) / cscale;
-            let axs = norm_inf_unscaled(zt3, esc);
-            (qx / cscale / xn, pxn.max(axs) / xn)
+            copy(rz, zt3);
+            axpy(tau, bh, zt3);
+            let axs = unscaled(zt3, esc);
+            (qx / cscale / xn, (pxr / cscale).max(axs) / xn)
         } else {
             (zero, zero)
         };
