@@ -14,6 +14,7 @@ use codegen::socp::{Csc, SocpProblem};
 use host_tests::compare::{self, Comparison};
 use host_tests::conic_checks::relative_gap;
 use host_tests::reference;
+use host_tests::reference::problem::Integrator;
 use host_tests::registry::source_path;
 use solver_core::conic::Status;
 use solver_core::scvx::{self, NoObserver};
@@ -544,18 +545,59 @@ fn cone_tip_is_the_only_feasible_point() {
 // ---------------------------------------------------------------------------
 // SCvx from a guess that violates every constraint
 
-/// Solves a generated SCvx problem from its own guess, and from an absurd
-/// one (every state 1e3 outside its bounds, alternating sides, controls
-/// 1e2 below their lower bounds, final time 1e3, outside its bounds) with
-/// both the generated solver and the independent reference solver
-/// (`host_tests::reference`, Clarabel subproblems, same description). From
-/// the absurd guess both must end with the same status; when they
-/// converge, at the final time of the cold start to `tol` (relative) and of
-/// the reference to `tol` too. Returns (cold start, absurd guess).
-macro_rules! absurd_guess {
-    ($krate:ident, $tol:expr) => {{
+/// How far outside its bounds a guess starts.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Offset {
+    /// Every state 1e3 beyond its upper bound or 1e3 below it, on
+    /// alternating sides (node plus component even: above), controls 1e2
+    /// below their lower bounds, dilation 1e3.
+    Absurd,
+    /// Every state twice as far from its center as its bounds (the center
+    /// plus or minus twice the scale of the solver's variable scaling, on
+    /// the same alternating sides), controls twice as far below the center,
+    /// dilation twice its upper bound.
+    Twice,
+}
+
+/// State `i` of node `k` of a guess `offset` outside the bounds.
+fn outside_state(offset: Offset, lo: Option<f64>, hi: Option<f64>, k: usize, i: usize) -> f64 {
+    let sign = if (k + i).is_multiple_of(2) { 1.0 } else { -1.0 };
+    match offset {
+        Offset::Absurd => hi.unwrap_or(0.0) + sign * 1e3,
+        Offset::Twice => {
+            let (scale, center) = reference::solver::scale_of(lo, hi);
+            center + sign * 2.0 * scale
+        }
+    }
+}
+
+/// A control of a guess `offset` outside (below) its bounds.
+fn outside_control(offset: Offset, lo: Option<f64>, hi: Option<f64>) -> f64 {
+    match offset {
+        Offset::Absurd => lo.unwrap_or(0.0) - 1e2,
+        Offset::Twice => {
+            let (scale, center) = reference::solver::scale_of(lo, hi);
+            center - 2.0 * scale
+        }
+    }
+}
+
+/// Solves a generated SCvx problem from its own guess, and from a guess
+/// that violates every bound ([`Offset`]) with both the generated solver
+/// and the independent reference solver (`host_tests::reference`, Clarabel
+/// subproblems, same description, the crate's RK4 discretization with its
+/// substeps, as in the lockstep suite's independent runs: the adaptive
+/// integrator linearizes a trajectory this far out differently, so its
+/// loop solves another sequence of subproblems). From the guess both must
+/// end with the same status; when both return an iterate (converged or at
+/// the iteration limit), at the same final time to `tol` (relative), and a
+/// converged one also at the cold start's. Returns (cold start, from the
+/// guess, reference from the guess).
+macro_rules! from_guess {
+    ($krate:ident, $offset:expr, $tol:expr) => {{
         use $krate::{model, solver};
         let name = stringify!($krate);
+        let offset: Offset = $offset;
         let tol: f64 = $tol;
         let mut cold = Box::new(solver::Solver::new());
         let r0 = cold.solve(&mut NoObserver);
@@ -564,28 +606,34 @@ macro_rules! absurd_guess {
         let mut u = [[0.0; model::NU]; model::NODES];
         for (k, row) in x.iter_mut().enumerate() {
             for (i, v) in row.iter_mut().enumerate() {
-                let sign = if (k + i) % 2 == 0 { 1.0 } else { -1.0 };
-                *v = model::STATE_UPPER[i].unwrap_or(0.0) + sign * 1e3;
+                *v = outside_state(offset, model::STATE_LOWER[i], model::STATE_UPPER[i], k, i);
             }
         }
         for row in u.iter_mut() {
             for (j, v) in row.iter_mut().enumerate() {
-                *v = model::CONTROL_LOWER[j].unwrap_or(0.0) - 1e2;
+                *v = outside_control(offset, model::CONTROL_LOWER[j], model::CONTROL_UPPER[j]);
             }
         }
+        let tf = match offset {
+            Offset::Absurd => 1e3,
+            Offset::Twice => 2.0 * model::DILATION_BOUNDS.1,
+        };
         let mut s = Box::new(solver::Solver::new());
-        s.set_guess(&x, &u, 1e3);
+        s.set_guess(&x, &u, tf);
         let r = s.solve(&mut NoObserver);
-        let pb = reference::Problem::from_file(&source_path(name)).expect("problem file");
+        let mut pb = reference::Problem::from_file(&source_path(name)).expect("problem file");
+        pb.settings.integrator = Integrator::Rk4 {
+            substeps: pb.settings.substeps,
+        };
         let start = reference::Trajectory {
             x: x.iter().flatten().copied().collect(),
             u: u.iter().flatten().copied().collect(),
-            s: vec![1e3; model::NODES - 1],
+            s: vec![tf; model::NODES - 1],
         };
         let rr = reference::solve(&pb, Some(start));
         println!(
-            "{name}: own guess {:?} in {} it, tf {:.9}; absurd guess {:?} in {} it, tf {:.9}; \
-             reference from the absurd guess {:?} in {} it, tf {:.9}",
+            "{name}: own guess {:?} in {} it, tf {:.9}; {offset:?} guess {:?} in {} it, tf {:.9}; \
+             reference from that guess {:?} in {} it, tf {:.9}",
             r0.status,
             r0.iterations,
             r0.final_time,
@@ -601,16 +649,33 @@ macro_rules! absurd_guess {
             rr.status.as_str(),
             "{name}: status differs from the reference"
         );
-        if r.status == scvx::Status::Converged {
-            for (what, tf) in [("cold start", r0.final_time), ("reference", rr.final_time)] {
-                let gap = (r.final_time - tf).abs() / tf;
-                assert!(
-                    gap <= tol,
-                    "{name}: final time {} vs the {what}'s {tf}",
-                    r.final_time
-                );
-            }
+        let mut against = vec![];
+        if matches!(
+            r.status,
+            scvx::Status::Converged | scvx::Status::IterationLimit
+        ) {
+            against.push(("reference", rr.final_time));
         }
+        if r.status == scvx::Status::Converged {
+            against.push(("cold start", r0.final_time));
+        }
+        for (what, tf) in against {
+            let gap = (r.final_time - tf).abs() / tf;
+            assert!(
+                gap <= tol,
+                "{name}: final time {} vs the {what}'s {tf}",
+                r.final_time
+            );
+        }
+        (r0, r, rr)
+    }};
+}
+
+/// [`from_guess!`] from the absurd guess; returns (cold start, from the
+/// guess).
+macro_rules! absurd_guess {
+    ($krate:ident, $tol:expr) => {{
+        let (r0, r, _) = from_guess!($krate, Offset::Absurd, $tol);
         (r0, r)
     }};
 }
@@ -695,22 +760,413 @@ fn far_bound_1e10_is_not_solved_wrongly() {
     );
 }
 
+/// Both converge from the absurd guess, to different local solutions: the
+/// generated solver in 135 iterations to tf 1.993, the reference in 39 to
+/// tf 3.865 (the cold start's optimum is 1.200). The two part at the first
+/// step. Its subproblem (|A| up to 1.7e7, |b| up to 4.6e7, discretizations
+/// equal to 3e-16) is feasible, and
+/// [`absurd_guess_obstacle_avoidance_first_subproblem_is_feasible`] checks
+/// what each solver makes of it: the generated conic solver ends
+/// `AlmostSolved` at its 200-iteration limit, 1.05% above the optimum
+/// (objective 2.5109e8 against 2.4849e8), while Clarabel solves it exactly
+/// once its equilibration is off. From the generated solver's first step
+/// the reference follows it to the same solution
+/// ([`scvx_absurd_guess_obstacle_avoidance_after_the_first_step`]).
 #[test]
-#[ignore = "generated vs reference from the absurd guess: the generated solver converges in 135 \
-            iterations to tf = 1.993 (the cold start's optimum is 1.200, a 1.7x worse local \
-            solution) while the reference's first subproblem is PrimalInfeasible: the two \
-            subproblem formulations differ on a reference far outside the bounds"]
+#[ignore = "both converge from the absurd guess but to different local solutions (generated: 135 \
+            iterations, tf 1.993; reference: 39, tf 3.865): the generated conic solver ends its \
+            first subproblem AlmostSolved at its iteration limit, 1.05% above the optimum"]
 fn scvx_absurd_guess_obstacle_avoidance() {
     big_stack(|| {
         absurd_guess!(obstacle_avoidance, 1e-3);
     });
 }
 
+/// The reference started from the generated solver's first iterate (the
+/// absurd guess after one step) converges to the generated solver's final
+/// time.
 #[test]
-#[ignore = "generated vs reference from the absurd guess: the generated solver converges in 51 \
-            iterations (tf fixed at 3), the reference stops at its iteration limit (200)"]
+fn scvx_absurd_guess_obstacle_avoidance_after_the_first_step() {
+    use host_tests::reference::lockstep::Capture;
+    big_stack(|| {
+        use obstacle_avoidance::{model, solver};
+        let mut x = [[0.0; model::NX]; model::NODES];
+        let mut u = [[0.0; model::NU]; model::NODES];
+        for (k, row) in x.iter_mut().enumerate() {
+            for (i, v) in row.iter_mut().enumerate() {
+                *v = outside_state(
+                    Offset::Absurd,
+                    model::STATE_LOWER[i],
+                    model::STATE_UPPER[i],
+                    k,
+                    i,
+                );
+            }
+        }
+        for row in u.iter_mut() {
+            for (j, v) in row.iter_mut().enumerate() {
+                *v = outside_control(
+                    Offset::Absurd,
+                    model::CONTROL_LOWER[j],
+                    model::CONTROL_UPPER[j],
+                );
+            }
+        }
+        let mut s = Box::new(solver::Solver::new());
+        s.set_guess(&x, &u, 1e3);
+        let mut cap = Capture::default();
+        let r = s.solve(&mut cap);
+        assert_eq!(r.status, scvx::Status::Converged);
+        let mut pb = reference::Problem::from_file(&source_path("obstacle_avoidance"))
+            .expect("problem file");
+        pb.settings.integrator = Integrator::Rk4 {
+            substeps: pb.settings.substeps,
+        };
+        let rr = reference::solve(&pb, Some(cap.snapshots[1].reference.clone()));
+        println!(
+            "generated {:?} in {} it, tf {:.9}; reference from its first iterate {:?} in {} it, tf {:.9}",
+            r.status, r.iterations, r.final_time, rr.status, rr.iterations, rr.final_time
+        );
+        assert_eq!(rr.status, reference::Status::Converged);
+        let gap = (rr.final_time - r.final_time).abs() / r.final_time;
+        assert!(gap <= 1e-3, "{} vs {}", rr.final_time, r.final_time);
+    });
+}
+
+/// From the absurd guess the generated obstacle-avoidance solver converges
+/// (135 iterations, tf 1.993, a local solution 1.7x the cold start's 1.200)
+/// to a flight that holds: through the description's interpreted dynamics
+/// its nodes follow from each other (scaled defect 2.0e-5 by the adaptive
+/// integrator at relative tolerance 1e-10, within the solver's defect
+/// tolerance 1e-4), and its controls propagated with 4000 RK4 steps per
+/// interval (not the crate's 40) stay out of the keep-out zones and inside
+/// the boxes between the nodes and end at the final position.
+#[test]
+fn scvx_absurd_guess_obstacle_avoidance_flies() {
+    big_stack(|| {
+        use obstacle_avoidance::{model, solver};
+        let mut x = [[0.0; model::NX]; model::NODES];
+        let mut u = [[0.0; model::NU]; model::NODES];
+        for (k, row) in x.iter_mut().enumerate() {
+            for (i, v) in row.iter_mut().enumerate() {
+                *v = outside_state(
+                    Offset::Absurd,
+                    model::STATE_LOWER[i],
+                    model::STATE_UPPER[i],
+                    k,
+                    i,
+                );
+            }
+        }
+        for row in u.iter_mut() {
+            for (j, v) in row.iter_mut().enumerate() {
+                *v = outside_control(
+                    Offset::Absurd,
+                    model::CONTROL_LOWER[j],
+                    model::CONTROL_UPPER[j],
+                );
+            }
+        }
+        let mut s = Box::new(solver::Solver::new());
+        s.set_guess(&x, &u, 1e3);
+        let r = s.solve(&mut NoObserver);
+        assert_eq!(r.status, scvx::Status::Converged, "{r:?}");
+        let pb = reference::Problem::from_file(&source_path("obstacle_avoidance"))
+            .expect("problem file");
+        let p = s.params;
+        let zones = |x: &[f64]| {
+            (0..3)
+                .map(|z| {
+                    let d: Vec<f64> = (0..3).map(|i| x[i] - p.centers[z][i]).collect();
+                    let mut q = 0.0;
+                    for i in 0..3 {
+                        for j in 0..3 {
+                            q += d[i] * p.shapes[z][i][j] * d[j];
+                        }
+                    }
+                    1.0 - q
+                })
+                .fold(f64::NEG_INFINITY, f64::max)
+        };
+        let user = pb.ctcs.iter().copied().min().unwrap_or(pb.nx);
+        let prop = host_tests::scvx_check::propagate_with_ctcs(
+            &host_tests::scvx_check::Trajectory {
+                nx: pb.nx,
+                nu: pb.nu,
+                x: s.states(),
+                u: s.controls(),
+                s: s.dilations(),
+                foh: s.settings.hold == scvx::Hold::Foh,
+            },
+            4000,
+            &pb.ctcs,
+            |x, u, sd, f| f.copy_from_slice(&pb.f(x, u, sd)),
+            |x, u| {
+                let xs = host_tests::scvx_check::box_violation(
+                    x,
+                    &pb.state_lower,
+                    &pb.state_upper,
+                    0..user,
+                );
+                let us = host_tests::scvx_check::box_violation(
+                    u,
+                    &pb.control_lower,
+                    &pb.control_upper,
+                    0..pb.nu,
+                );
+                zones(x).max(xs).max(us)
+            },
+        );
+        // the nodal defects, scaled as the solver scales its variables,
+        // through the adaptive integrator (relative tolerance 1e-10)
+        let traj = reference::Trajectory {
+            x: s.states().to_vec(),
+            u: s.controls().to_vec(),
+            s: s.dilations().to_vec(),
+        };
+        let lin = reference::solver::linearize(&pb, &traj).expect("integration");
+        let inf = reference::solver::infeasibility(&pb, &lin, &traj);
+        println!("from the absurd guess: {r:?}; propagated {prop:?}; adaptive {inf:?}");
+        let sc = reference::solver::Scaling::of(&pb);
+        let tol = pb.settings.tol_defect;
+        assert!(inf.defect_max <= tol, "{inf:?}");
+        // absolute, over states whose scales reach 200: the scaled test is
+        // the one above (measured 3.9e-4 absolute)
+        assert!(prop.max_defect <= 1e-3, "{prop:?}");
+        let eps = s.settings.ctcs_tolerance;
+        assert!(prop.max_ctcs_increment < 3.0 * eps, "{prop:?}");
+        assert!(prop.max_path_violation <= 1e-3, "{prop:?}");
+        let last = (model::NODES - 1) * model::NX;
+        for i in 0..model::NX {
+            if let Some(v) = model::INITIAL_STATE[i] {
+                assert!((s.states()[i] - v).abs() <= 1e-6, "x0[{i}]");
+            }
+            if let Some(v) = model::FINAL_STATE[i] {
+                assert!((s.states()[last + i] - v).abs() <= 1e-6, "xN[{i}]");
+                let e = (prop.final_state[i] - v).abs() / sc.x[i].0;
+                assert!(e <= tol, "propagated xN[{i}] {e:.3e} scaled");
+            }
+        }
+        assert!((1.2 - 1e-9..=4.0 + 1e-9).contains(&r.final_time), "{r:?}");
+    });
+}
+
+/// From twice outside every bound neither solver converges within its 200
+/// iterations (both first subproblems carry virtual controls of 3e6 with
+/// `|b|` up to 1e7, where the generated conic solver ends `AlmostSolved`
+/// at its iteration limit 2.1% above Clarabel's optimum, so the paths
+/// separate at the first step); both return their best iterate at the same
+/// final time (measured 2.32294 and 2.32269, 1.1e-4 apart).
+#[test]
+fn scvx_twice_outside_obstacle_avoidance() {
+    big_stack(|| {
+        let (_, r, _) = from_guess!(obstacle_avoidance, Offset::Twice, 1e-3);
+        assert_eq!(r.status, scvx::Status::IterationLimit);
+    });
+}
+
+/// The generated solver converges in 51 iterations, the reference with the
+/// crate's RK4 discretization in 58 (tf fixed at 3). With the adaptive
+/// integrator the reference reaches its iteration limit: about the absurd
+/// guess the RK4 linearization (`|A|` up to 4e52) is nowhere near the exact
+/// flow's, so that loop solves other subproblems.
+#[test]
 fn scvx_absurd_guess_three_link_arm() {
     big_stack(|| {
-        absurd_guess!(three_link_arm, 1e-3);
+        let (_, r) = absurd_guess!(three_link_arm, 1e-3);
+        assert_eq!(r.status, scvx::Status::Converged);
+    });
+}
+
+/// Both converge (31 and 33 iterations) from twice outside every bound.
+#[test]
+fn scvx_twice_outside_three_link_arm() {
+    big_stack(|| {
+        let (_, r, _) = from_guess!(three_link_arm, Offset::Twice, 1e-3);
+        assert_eq!(r.status, scvx::Status::Converged);
+    });
+}
+
+/// The first subproblem about the absurd guess of obstacle avoidance (see
+/// [`scvx_absurd_guess_obstacle_avoidance`]) is feasible: the generated
+/// solver's first step, placed in the reference's columns with the virtual
+/// control of every dynamics row set to what the row leaves over,
+/// satisfies the reference's subproblem (equalities to 1.6e-16 of `|b|`, no
+/// inequality violated). Clarabel at the tight and at the default
+/// tolerances reports it `PrimalInfeasible` after 2 and 3 iterations with
+/// certificates that do not hold on the data (`max|A'y| / max|y|` 6.7e-4
+/// and 2.9e-2 where its own test asks for 1e-8 `|b'y|`, 7.3e-5 and 4.0e-5);
+/// without equilibration, the reference's retry, it solves it in 24
+/// iterations, 1.05% below the generated step's objective.
+#[test]
+fn absurd_guess_obstacle_avoidance_first_subproblem_is_feasible() {
+    use clarabel::solver::{DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
+    use host_tests::reference::lockstep::Capture;
+    use host_tests::reference::solver::{self as rs, Columns, Scaling};
+    big_stack(|| {
+        use obstacle_avoidance::{model, solver};
+        let mut x = [[0.0; model::NX]; model::NODES];
+        let mut u = [[0.0; model::NU]; model::NODES];
+        for (k, row) in x.iter_mut().enumerate() {
+            for (i, v) in row.iter_mut().enumerate() {
+                *v = outside_state(
+                    Offset::Absurd,
+                    model::STATE_LOWER[i],
+                    model::STATE_UPPER[i],
+                    k,
+                    i,
+                );
+            }
+        }
+        for row in u.iter_mut() {
+            for (j, v) in row.iter_mut().enumerate() {
+                *v = outside_control(
+                    Offset::Absurd,
+                    model::CONTROL_LOWER[j],
+                    model::CONTROL_UPPER[j],
+                );
+            }
+        }
+        let mut s = Box::new(solver::Solver::new());
+        s.set_guess(&x, &u, 1e3);
+        let mut cap = Capture::default();
+        s.solve(&mut cap);
+        assert!(cap.snapshots.len() > 1);
+        let mut pb = reference::Problem::from_file(&source_path("obstacle_avoidance"))
+            .expect("problem file");
+        pb.settings.integrator = Integrator::Rk4 {
+            substeps: pb.settings.substeps,
+        };
+        // the generated solver's own reference (its dilations clamped)
+        let start = cap.snapshots[0].reference.clone();
+        let lin = rs::linearize(&pb, &start).expect("integration");
+        let sub = rs::assemble(
+            &pb,
+            &lin,
+            &start,
+            cap.snapshots[0].weight,
+            cap.snapshots[0].cost_weight,
+        );
+        let inf = |v: &[f64]| v.iter().fold(0.0f64, |a, e| a.max(e.abs()));
+        let bmax = inf(&sub.b);
+        println!(
+            "first subproblem: n {}, {} rows, max |A| {:.3e}, max |b| {bmax:.3e}",
+            sub.q.len(),
+            sub.b.len(),
+            inf(&sub.a.nzval)
+        );
+        // the generated step in the reference's columns
+        let next = &cap.snapshots[1].reference;
+        let (sc, cols) = (Scaling::of(&pb), Columns::of(&pb));
+        let (nx, nu, nn) = (pb.nx, pb.nu, pb.nodes);
+        let mut z = vec![0.0; sub.q.len()];
+        for k in 0..nn {
+            for i in 0..nx {
+                z[cols.x(k, i)] = (next.x[k * nx + i] - sc.x[i].1) / sc.x[i].0;
+            }
+            for j in 0..nu {
+                z[cols.u(k, j)] = (next.u[k * nu + j] - sc.u[j].1) / sc.u[j].0;
+            }
+        }
+        for k in 0..nn - 1 {
+            z[cols.s(k)] = (next.s[k] - sc.s.1) / sc.s.0;
+        }
+        let times = |z: &[f64]| {
+            let a = &sub.a;
+            let mut az = vec![0.0; sub.b.len()];
+            for (c, zc) in z.iter().enumerate() {
+                for t in a.colptr[c]..a.colptr[c + 1] {
+                    az[a.rowval[t]] += a.nzval[t] * zc;
+                }
+            }
+            az
+        };
+        // the dynamics rows come first, interval by interval: row
+        // `k nx + i` holds `- nu+ + nu-` of state i
+        let az = times(&z);
+        for k in 0..nn - 1 {
+            for i in 0..nx {
+                let left = sub.b[k * nx + i] - az[k * nx + i];
+                z[cols.v(k, i, true)] = left.max(0.0);
+                z[cols.v(k, i, false)] = (-left).max(0.0);
+            }
+        }
+        let az = times(&z);
+        let slack: Vec<f64> = sub.b.iter().zip(&az).map(|(b, a)| b - a).collect();
+        let (mut eq, mut ineq, mut row) = (0.0f64, 0.0f64, 0);
+        for cone in &sub.cones {
+            match *cone {
+                SupportedConeT::ZeroConeT(k) => {
+                    eq = eq.max(inf(&slack[row..row + k]));
+                    row += k;
+                }
+                SupportedConeT::NonnegativeConeT(k) => {
+                    let worst = slack[row..row + k].iter().fold(0.0f64, |a, e| a.max(-e));
+                    ineq = ineq.max(worst);
+                    row += k;
+                }
+                SupportedConeT::SecondOrderConeT(k) => {
+                    let t = slack[row + 1..row + k]
+                        .iter()
+                        .map(|v| v * v)
+                        .sum::<f64>()
+                        .sqrt();
+                    ineq = ineq.max(t - slack[row]);
+                    row += k;
+                }
+                _ => unreachable!("the subproblem has no other cones"),
+            }
+        }
+        println!("generated step: equality residual {eq:.3e}, inequality violation {ineq:.3e}");
+        assert!(eq <= 1e-14 * bmax, "equality residual {eq:.3e}");
+        assert!(ineq <= 1e-9, "inequality violation {ineq:.3e}");
+        let obj: f64 = (0..z.len())
+            .map(|c| 0.5 * sub.p.nzval[c] * z[c] * z[c] + sub.q[c] * z[c])
+            .sum();
+        println!("generated step objective {obj:.9e}");
+        let variants = [
+            ("tight", rs::clarabel_settings()),
+            ("default", rs::clarabel_fallback()),
+            ("unequilibrated", rs::clarabel_unequilibrated()),
+        ];
+        let mut status = vec![];
+        for (what, st) in variants {
+            let mut c = DefaultSolver::new(&sub.p, &sub.q, &sub.a, &sub.b, &sub.cones, st)
+                .expect("valid data");
+            c.solve();
+            let y = &c.solution.z;
+            let a = &sub.a;
+            let aty: Vec<f64> = (0..a.n)
+                .map(|c| {
+                    (a.colptr[c]..a.colptr[c + 1])
+                        .map(|t| a.nzval[t] * y[a.rowval[t]])
+                        .sum()
+                })
+                .collect();
+            let by: f64 = sub.b.iter().zip(y).map(|(b, y)| b * y).sum();
+            let zaty: f64 = z.iter().zip(&aty).map(|(a, b)| a * b).sum();
+            println!(
+                "Clarabel {what}: {:?} in {} iterations, objective {:.9e}; |A'z| {:.3e}, |z| {:.3e}, b'z {by:.3e}, step'A'z {zaty:.3e}",
+                c.solution.status,
+                c.solution.iterations,
+                c.solution.obj_val,
+                inf(&aty),
+                inf(y)
+            );
+            status.push((
+                c.solution.status,
+                rs::certifies_infeasibility(&sub, y),
+                c.solution.obj_val,
+            ));
+        }
+        // the reference's first two attempts report infeasibility that does
+        // not hold on the data; its retry without equilibration solves it,
+        // below the generated step's objective
+        for &(st, certified, _) in &status[..2] {
+            assert_eq!(st, SolverStatus::PrimalInfeasible);
+            assert!(!certified);
+        }
+        assert_eq!(status[2].0, SolverStatus::Solved);
+        assert!(status[2].2 <= obj, "{} vs {obj}", status[2].2);
     });
 }

@@ -263,6 +263,14 @@ pub struct Columns {
 }
 
 impl Columns {
+    /// The columns of the subproblem of `pb`.
+    pub fn of(pb: &Problem) -> Self {
+        Columns {
+            nx: pb.nx,
+            nu: pb.nu,
+            nodes: pb.nodes,
+        }
+    }
     fn stage(&self) -> usize {
         self.nx + self.nu + 1 + 2 * self.nx
     }
@@ -405,10 +413,65 @@ pub fn clarabel_fallback() -> DefaultSettings<f64> {
     }
 }
 
+/// [`clarabel_fallback`] without equilibration, for a subproblem whose
+/// infeasibility report does not hold on the data as given.
+pub fn clarabel_unequilibrated() -> DefaultSettings<f64> {
+    DefaultSettings {
+        equilibrate_enable: false,
+        ..clarabel_fallback()
+    }
+}
+
+/// True when `y`, the dual of a primal-infeasible Clarabel answer,
+/// certifies infeasibility on the data as given: `b'y < -tol_abs` and
+/// `max|A'y| / max(1, max|y|) < -tol_rel b'y` with Clarabel's default
+/// infeasibility tolerances (Clarabel's own test, which it applies to the
+/// equilibrated data).
+pub fn certifies_infeasibility(sub: &Subproblem, y: &[f64]) -> bool {
+    let st = clarabel_fallback();
+    let a = &sub.a;
+    if y.len() != sub.b.len() || a.colptr.len() != a.n + 1 {
+        return false;
+    }
+    let mut aty = 0.0f64;
+    for c in 0..a.n {
+        let v: f64 = (a.colptr[c]..a.colptr[c + 1])
+            .map(|t| a.nzval[t] * y[a.rowval[t]])
+            .sum();
+        aty = aty.max(v.abs());
+    }
+    let by: f64 = sub.b.iter().zip(y).map(|(b, y)| b * y).sum();
+    let ymax = y.iter().fold(1.0f64, |m, v| m.max(v.abs()));
+    by < -st.tol_infeas_abs && aty / ymax < -st.tol_infeas_rel * by
+}
+
 /// Builds the convex subproblem about `r` with trust-region weight
 /// `weight`, solves it with Clarabel and returns the new trajectory.
+///
+/// Clarabel runs at [`clarabel_settings`], then at [`clarabel_fallback`];
+/// a primal-infeasible answer whose certificate does not hold on the data
+/// as given ([`certifies_infeasibility`]) is retried at
+/// [`clarabel_unequilibrated`], and a solved retry replaces it.
 pub fn subproblem(pb: &Problem, lin: &Linearization, r: &Trajectory, weight: f64) -> Step {
     subproblem_with_cost(pb, lin, r, weight, pb.settings.cost_weight)
+}
+
+/// The conic data of one subproblem in Clarabel's form: minimize
+/// `1/2 z'Pz + q'z` subject to `A z + s = b`, `s` in `cones` (the zero
+/// cone of the equalities first, then the nonnegative orthant, then the
+/// second-order cones), in the scaled columns of [`Columns`].
+#[derive(Clone, Debug)]
+pub struct Subproblem {
+    /// Quadratic cost (diagonal, upper triangle).
+    pub p: CscMatrix<f64>,
+    /// Linear cost.
+    pub q: Vec<f64>,
+    /// Constraint matrix.
+    pub a: CscMatrix<f64>,
+    /// Right-hand side.
+    pub b: Vec<f64>,
+    /// Cones of the rows, in order.
+    pub cones: Vec<SupportedConeT<f64>>,
 }
 
 /// [`subproblem`] with the objective weighed by `cost_weight` instead of
@@ -420,6 +483,114 @@ pub fn subproblem_with_cost(
     weight: f64,
     cost_weight: f64,
 ) -> Step {
+    let (nx, nu, nn) = (pb.nx, pb.nu, pb.nodes);
+    let n1 = pb.intervals();
+    let sc = Scaling::of(pb);
+    let cols = Columns { nx, nu, nodes: nn };
+    let (ss, cs) = sc.s;
+    let data = assemble(pb, lin, r, weight, cost_weight);
+    let t0 = Instant::now();
+    let mut solver = match DefaultSolver::new(
+        &data.p,
+        &data.q,
+        &data.a,
+        &data.b,
+        &data.cones,
+        clarabel_settings(),
+    ) {
+        Ok(s) => s,
+        Err(_) => {
+            return Step {
+                next: r.clone(),
+                virtual_control: Vec::new(),
+                buffers: Vec::new(),
+                status: SolverStatus::NumericalError,
+                iterations: 0,
+                solve_time: Duration::ZERO,
+                objective: f64::NAN,
+            };
+        }
+    };
+    solver.solve();
+    if !solved(solver.solution.status)
+        && let Ok(mut retry) = DefaultSolver::new(
+            &data.p,
+            &data.q,
+            &data.a,
+            &data.b,
+            &data.cones,
+            clarabel_fallback(),
+        )
+    {
+        // the tight tolerances can stall where the default ones do not
+        retry.solve();
+        if solved(retry.solution.status) {
+            solver = retry;
+        }
+    }
+    if matches!(
+        solver.solution.status,
+        SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible
+    ) && !certifies_infeasibility(&data, &solver.solution.z)
+        && let Ok(mut retry) = DefaultSolver::new(
+            &data.p,
+            &data.q,
+            &data.a,
+            &data.b,
+            &data.cones,
+            clarabel_unequilibrated(),
+        )
+    {
+        // Clarabel tests its certificate on the equilibrated data; on data
+        // spanning many orders of magnitude (a reference far outside the
+        // bounds) that test can pass for a feasible subproblem
+        retry.solve();
+        if solved(retry.solution.status) {
+            solver = retry;
+        }
+    }
+    let solve_time = t0.elapsed();
+    let z = &solver.solution.x;
+    let mut next = Trajectory {
+        x: vec![0.0; nn * nx],
+        u: vec![0.0; nn * nu],
+        s: vec![0.0; n1],
+    };
+    for k in 0..nn {
+        for i in 0..nx {
+            next.x[k * nx + i] = sc.x[i].0 * z[cols.x(k, i)] + sc.x[i].1;
+        }
+        for j in 0..nu {
+            next.u[k * nu + j] = sc.u[j].0 * z[cols.u(k, j)] + sc.u[j].1;
+        }
+    }
+    let mut vc = Vec::with_capacity(n1 * nx);
+    for k in 0..n1 {
+        next.s[k] = ss * z[cols.s(k)] + cs;
+        for i in 0..nx {
+            vc.push(z[cols.v(k, i, false)] - z[cols.v(k, i, true)]);
+        }
+    }
+    Step {
+        next,
+        virtual_control: vc,
+        buffers: z[cols.buffers()..].to_vec(),
+        status: solver.solution.status,
+        iterations: solver.solution.iterations as usize,
+        solve_time,
+        objective: solver.solution.obj_val,
+    }
+}
+
+/// The conic data of the subproblem about `r` with trust-region weight
+/// `weight` and objective weight `cost_weight`.
+pub fn assemble(
+    pb: &Problem,
+    lin: &Linearization,
+    r: &Trajectory,
+    weight: f64,
+    cost_weight: f64,
+) -> Subproblem {
     let (nx, nu, nn) = (pb.nx, pb.nu, pb.nodes);
     let n1 = pb.intervals();
     let st = &pb.settings;
@@ -699,63 +870,12 @@ pub fn subproblem_with_cost(
         cones.push(SecondOrderConeT(hv.len()));
     }
     let m = rhs.len();
-    let a = CscMatrix::new_from_triplets(m, n, ri, rj, rv);
-    let pm = CscMatrix::new_from_triplets(n, n, (0..n).collect(), (0..n).collect(), pdiag);
-    let t0 = Instant::now();
-    let mut solver = match DefaultSolver::new(&pm, &q, &a, &rhs, &cones, clarabel_settings()) {
-        Ok(s) => s,
-        Err(_) => {
-            return Step {
-                next: r.clone(),
-                virtual_control: Vec::new(),
-                buffers: Vec::new(),
-                status: SolverStatus::NumericalError,
-                iterations: 0,
-                solve_time: Duration::ZERO,
-                objective: f64::NAN,
-            };
-        }
-    };
-    solver.solve();
-    if !solved(solver.solution.status)
-        && let Ok(mut retry) = DefaultSolver::new(&pm, &q, &a, &rhs, &cones, clarabel_fallback())
-    {
-        // the tight tolerances can stall where the default ones do not
-        retry.solve();
-        if solved(retry.solution.status) {
-            solver = retry;
-        }
-    }
-    let solve_time = t0.elapsed();
-    let z = &solver.solution.x;
-    let mut next = Trajectory {
-        x: vec![0.0; nn * nx],
-        u: vec![0.0; nn * nu],
-        s: vec![0.0; n1],
-    };
-    for k in 0..nn {
-        for i in 0..nx {
-            next.x[k * nx + i] = sc.x[i].0 * z[cols.x(k, i)] + sc.x[i].1;
-        }
-        for j in 0..nu {
-            next.u[k * nu + j] = sc.u[j].0 * z[cols.u(k, j)] + sc.u[j].1;
-        }
-    }
-    let mut vc = Vec::with_capacity(n1 * nx);
-    for k in 0..n1 {
-        next.s[k] = ss * z[cols.s(k)] + cs;
-        for i in 0..nx {
-            vc.push(z[cols.v(k, i, false)] - z[cols.v(k, i, true)]);
-        }
-    }
-    Step {
-        next,
-        virtual_control: vc,
-        buffers: z[cols.buffers()..].to_vec(),
-        status: solver.solution.status,
-        iterations: solver.solution.iterations as usize,
-        solve_time,
-        objective: solver.solution.obj_val,
+    Subproblem {
+        p: CscMatrix::new_from_triplets(n, n, (0..n).collect(), (0..n).collect(), pdiag),
+        q,
+        a: CscMatrix::new_from_triplets(m, n, ri, rj, rv),
+        b: rhs,
+        cones,
     }
 }
 
