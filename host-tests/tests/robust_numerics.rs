@@ -582,6 +582,32 @@ fn outside_control(offset: Offset, lo: Option<f64>, hi: Option<f64>) -> f64 {
     }
 }
 
+/// States, controls and final time of crate `$krate`'s guess `$offset`
+/// outside its bounds.
+macro_rules! guess {
+    ($krate:ident, $offset:expr) => {{
+        use $krate::model;
+        let offset: Offset = $offset;
+        let mut x = [[0.0; model::NX]; model::NODES];
+        let mut u = [[0.0; model::NU]; model::NODES];
+        for (k, row) in x.iter_mut().enumerate() {
+            for (i, v) in row.iter_mut().enumerate() {
+                *v = outside_state(offset, model::STATE_LOWER[i], model::STATE_UPPER[i], k, i);
+            }
+        }
+        for row in u.iter_mut() {
+            for (j, v) in row.iter_mut().enumerate() {
+                *v = outside_control(offset, model::CONTROL_LOWER[j], model::CONTROL_UPPER[j]);
+            }
+        }
+        let tf = match offset {
+            Offset::Absurd => 1e3,
+            Offset::Twice => 2.0 * model::DILATION_BOUNDS.1,
+        };
+        (x, u, tf)
+    }};
+}
+
 /// Solves a generated SCvx problem from its own guess, and from a guess
 /// that violates every bound ([`Offset`]) with both the generated solver
 /// and the independent reference solver (`host_tests::reference`, Clarabel
@@ -602,22 +628,7 @@ macro_rules! from_guess {
         let mut cold = Box::new(solver::Solver::new());
         let r0 = cold.solve(&mut NoObserver);
         assert_eq!(r0.status, scvx::Status::Converged);
-        let mut x = [[0.0; model::NX]; model::NODES];
-        let mut u = [[0.0; model::NU]; model::NODES];
-        for (k, row) in x.iter_mut().enumerate() {
-            for (i, v) in row.iter_mut().enumerate() {
-                *v = outside_state(offset, model::STATE_LOWER[i], model::STATE_UPPER[i], k, i);
-            }
-        }
-        for row in u.iter_mut() {
-            for (j, v) in row.iter_mut().enumerate() {
-                *v = outside_control(offset, model::CONTROL_LOWER[j], model::CONTROL_UPPER[j]);
-            }
-        }
-        let tf = match offset {
-            Offset::Absurd => 1e3,
-            Offset::Twice => 2.0 * model::DILATION_BOUNDS.1,
-        };
+        let (x, u, tf) = guess!($krate, offset);
         let mut s = Box::new(solver::Solver::new());
         s.set_guess(&x, &u, tf);
         let r = s.solve(&mut NoObserver);
@@ -727,61 +738,6 @@ fn scvx_absurd_guess_target_tracking() {
     });
 }
 
-// ---------------------------------------------------------------------------
-// Known weaknesses (solver-core), kept as failing tests
-
-/// `minimize -x` over `0 <= x <= 1e10`: either the optimum -1e10 to the
-/// tolerance or a status that is not a solution (with the dual residual
-/// relative to |x| this ended `Solved` 1.9e-4 away; now, like Clarabel, it
-/// reaches the iteration limit).
-#[test]
-fn far_bound_1e10_is_not_solved_wrongly() {
-    let far = SocpProblem {
-        n: 1,
-        m: 2,
-        p: 0,
-        l: 2,
-        q: vec![],
-        p_upper: None,
-        c: vec![-1.0],
-        a: Csc::zeros(0, 1),
-        b: vec![],
-        g: Csc::from_dense(2, 1, &[1.0, -1.0]),
-        h: vec![1e10, 0.0],
-    };
-    let c = compare::solve_both(&far).expect("valid structure");
-    println!("far bound 1e10: {}", c.summary());
-    assert!(
-        !c.ours.info.status.is_solved() || relative_gap(c.ours.info.objective, -1e10) <= 1e-6,
-        "{:?} {:.2e} from the optimum: {}",
-        c.ours.info.status,
-        relative_gap(c.ours.info.objective, -1e10),
-        c.summary()
-    );
-}
-
-/// Both converge from the absurd guess, to different local solutions: the
-/// generated solver in 135 iterations to tf 1.993, the reference in 39 to
-/// tf 3.865 (the cold start's optimum is 1.200). The two part at the first
-/// step. Its subproblem (|A| up to 1.7e7, |b| up to 4.6e7, discretizations
-/// equal to 3e-16) is feasible, and
-/// [`absurd_guess_obstacle_avoidance_first_subproblem_is_feasible`] checks
-/// what each solver makes of it: the generated conic solver ends
-/// `AlmostSolved` at its 200-iteration limit, 1.05% above the optimum
-/// (objective 2.5109e8 against 2.4849e8), while Clarabel solves it exactly
-/// once its equilibration is off. From the generated solver's first step
-/// the reference follows it to the same solution
-/// ([`scvx_absurd_guess_obstacle_avoidance_after_the_first_step`]).
-#[test]
-#[ignore = "both converge from the absurd guess but to different local solutions (generated: 135 \
-            iterations, tf 1.993; reference: 39, tf 3.865): the generated conic solver ends its \
-            first subproblem AlmostSolved at its iteration limit, 1.05% above the optimum"]
-fn scvx_absurd_guess_obstacle_avoidance() {
-    big_stack(|| {
-        absurd_guess!(obstacle_avoidance, 1e-3);
-    });
-}
-
 /// The reference started from the generated solver's first iterate (the
 /// absurd guess after one step) converges to the generated solver's final
 /// time.
@@ -789,31 +745,10 @@ fn scvx_absurd_guess_obstacle_avoidance() {
 fn scvx_absurd_guess_obstacle_avoidance_after_the_first_step() {
     use host_tests::reference::lockstep::Capture;
     big_stack(|| {
-        use obstacle_avoidance::{model, solver};
-        let mut x = [[0.0; model::NX]; model::NODES];
-        let mut u = [[0.0; model::NU]; model::NODES];
-        for (k, row) in x.iter_mut().enumerate() {
-            for (i, v) in row.iter_mut().enumerate() {
-                *v = outside_state(
-                    Offset::Absurd,
-                    model::STATE_LOWER[i],
-                    model::STATE_UPPER[i],
-                    k,
-                    i,
-                );
-            }
-        }
-        for row in u.iter_mut() {
-            for (j, v) in row.iter_mut().enumerate() {
-                *v = outside_control(
-                    Offset::Absurd,
-                    model::CONTROL_LOWER[j],
-                    model::CONTROL_UPPER[j],
-                );
-            }
-        }
+        use obstacle_avoidance::solver;
+        let (x, u, tf) = guess!(obstacle_avoidance, Offset::Absurd);
         let mut s = Box::new(solver::Solver::new());
-        s.set_guess(&x, &u, 1e3);
+        s.set_guess(&x, &u, tf);
         let mut cap = Capture::default();
         let r = s.solve(&mut cap);
         assert_eq!(r.status, scvx::Status::Converged);
@@ -845,30 +780,9 @@ fn scvx_absurd_guess_obstacle_avoidance_after_the_first_step() {
 fn scvx_absurd_guess_obstacle_avoidance_flies() {
     big_stack(|| {
         use obstacle_avoidance::{model, solver};
-        let mut x = [[0.0; model::NX]; model::NODES];
-        let mut u = [[0.0; model::NU]; model::NODES];
-        for (k, row) in x.iter_mut().enumerate() {
-            for (i, v) in row.iter_mut().enumerate() {
-                *v = outside_state(
-                    Offset::Absurd,
-                    model::STATE_LOWER[i],
-                    model::STATE_UPPER[i],
-                    k,
-                    i,
-                );
-            }
-        }
-        for row in u.iter_mut() {
-            for (j, v) in row.iter_mut().enumerate() {
-                *v = outside_control(
-                    Offset::Absurd,
-                    model::CONTROL_LOWER[j],
-                    model::CONTROL_UPPER[j],
-                );
-            }
-        }
+        let (x, u, tf) = guess!(obstacle_avoidance, Offset::Absurd);
         let mut s = Box::new(solver::Solver::new());
-        s.set_guess(&x, &u, 1e3);
+        s.set_guess(&x, &u, tf);
         let r = s.solve(&mut NoObserver);
         assert_eq!(r.status, scvx::Status::Converged, "{r:?}");
         let pb = reference::Problem::from_file(&source_path("obstacle_avoidance"))
@@ -1004,31 +918,10 @@ fn absurd_guess_obstacle_avoidance_first_subproblem_is_feasible() {
     use host_tests::reference::lockstep::Capture;
     use host_tests::reference::solver::{self as rs, Columns, Scaling};
     big_stack(|| {
-        use obstacle_avoidance::{model, solver};
-        let mut x = [[0.0; model::NX]; model::NODES];
-        let mut u = [[0.0; model::NU]; model::NODES];
-        for (k, row) in x.iter_mut().enumerate() {
-            for (i, v) in row.iter_mut().enumerate() {
-                *v = outside_state(
-                    Offset::Absurd,
-                    model::STATE_LOWER[i],
-                    model::STATE_UPPER[i],
-                    k,
-                    i,
-                );
-            }
-        }
-        for row in u.iter_mut() {
-            for (j, v) in row.iter_mut().enumerate() {
-                *v = outside_control(
-                    Offset::Absurd,
-                    model::CONTROL_LOWER[j],
-                    model::CONTROL_UPPER[j],
-                );
-            }
-        }
+        use obstacle_avoidance::solver;
+        let (x, u, tf) = guess!(obstacle_avoidance, Offset::Absurd);
         let mut s = Box::new(solver::Solver::new());
-        s.set_guess(&x, &u, 1e3);
+        s.set_guess(&x, &u, tf);
         let mut cap = Capture::default();
         s.solve(&mut cap);
         assert!(cap.snapshots.len() > 1);
@@ -1168,5 +1061,60 @@ fn absurd_guess_obstacle_avoidance_first_subproblem_is_feasible() {
         }
         assert_eq!(status[2].0, SolverStatus::Solved);
         assert!(status[2].2 <= obj, "{} vs {obj}", status[2].2);
+    });
+}
+
+// ---------------------------------------------------------------------------
+// Known weaknesses (solver-core), kept as failing tests
+
+/// `minimize -x` over `0 <= x <= 1e10`: either the optimum -1e10 to the
+/// tolerance or a status that is not a solution (with the dual residual
+/// relative to |x| this ended `Solved` 1.9e-4 away; now, like Clarabel, it
+/// reaches the iteration limit).
+#[test]
+fn far_bound_1e10_is_not_solved_wrongly() {
+    let far = SocpProblem {
+        n: 1,
+        m: 2,
+        p: 0,
+        l: 2,
+        q: vec![],
+        p_upper: None,
+        c: vec![-1.0],
+        a: Csc::zeros(0, 1),
+        b: vec![],
+        g: Csc::from_dense(2, 1, &[1.0, -1.0]),
+        h: vec![1e10, 0.0],
+    };
+    let c = compare::solve_both(&far).expect("valid structure");
+    println!("far bound 1e10: {}", c.summary());
+    assert!(
+        !c.ours.info.status.is_solved() || relative_gap(c.ours.info.objective, -1e10) <= 1e-6,
+        "{:?} {:.2e} from the optimum: {}",
+        c.ours.info.status,
+        relative_gap(c.ours.info.objective, -1e10),
+        c.summary()
+    );
+}
+
+/// Both converge from the absurd guess, to different local solutions: the
+/// generated solver in 135 iterations to tf 1.993, the reference in 39 to
+/// tf 3.865 (the cold start's optimum is 1.200). The two part at the first
+/// step. Its subproblem (|A| up to 1.7e7, |b| up to 4.6e7, discretizations
+/// equal to 3e-16) is feasible, and
+/// [`absurd_guess_obstacle_avoidance_first_subproblem_is_feasible`] checks
+/// what each solver makes of it: the generated conic solver ends
+/// `AlmostSolved` at its 200-iteration limit, 1.05% above the optimum
+/// (objective 2.5109e8 against 2.4849e8), while Clarabel solves it exactly
+/// once its equilibration is off. From the generated solver's first step
+/// the reference follows it to the same solution
+/// ([`scvx_absurd_guess_obstacle_avoidance_after_the_first_step`]).
+#[test]
+#[ignore = "both converge from the absurd guess but to different local solutions (generated: 135 \
+            iterations, tf 1.993; reference: 39, tf 3.865): the generated conic solver ends its \
+            first subproblem AlmostSolved at its iteration limit, 1.05% above the optimum"]
+fn scvx_absurd_guess_obstacle_avoidance() {
+    big_stack(|| {
+        absurd_guess!(obstacle_avoidance, 1e-3);
     });
 }
