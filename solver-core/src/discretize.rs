@@ -22,7 +22,10 @@
 //!
 //! Only the structural nonzeros of `A` and `B` are touched: the products
 //! walk the generated sparsity tables, and each row of the variational
-//! state skips the leading columns of `Phi` that its sparsity keeps zero.
+//! state skips the leading columns of `Phi` that its sparsity keeps zero
+//! ([`Terms::generic`]). A generated model replaces that loop by a
+//! straight-line product over the structural nonzeros of the augmented
+//! state ([`Dynamics::variational`]), with the same bits.
 
 use crate::Float;
 
@@ -94,6 +97,54 @@ pub trait Dynamics<F> {
         b: &mut [F],
         ds: &mut [F],
     ) -> bool;
+
+    /// Writes the derivative `dv = A v[:, 1..] + [f | 0 | B lm | B lp | ds]`
+    /// of the augmented state `v` (both [`Structure::result_len`] floats,
+    /// row by row) from the evaluated `terms`. `dv` is zero on entry;
+    /// entries that the sparsity keeps zero may be left untouched.
+    ///
+    /// The default is [`Terms::generic`], a loop over the sparsity tables.
+    /// An override (a generated straight-line product) must give the same
+    /// bits: every entry summed from zero (the `S` column from `ds`), the
+    /// `A` terms in the order of the structure's entries, then the `B`
+    /// term.
+    ///
+    /// # Errors
+    /// [`DiscretizeError::Length`] when a slice has the wrong length.
+    fn variational(
+        &self,
+        terms: &Terms<'_, F>,
+        v: &[F],
+        dv: &mut [F],
+    ) -> Result<(), DiscretizeError>
+    where
+        F: Float,
+    {
+        terms.generic(v, dv)
+    }
+}
+
+/// One evaluation of the dynamics along the augmented state, the input of
+/// [`Dynamics::variational`].
+#[derive(Clone, Copy, Debug)]
+pub struct Terms<'a, F> {
+    /// `f(x, u, s)`.
+    pub f: &'a [F],
+    /// `df/dx` at the structure's `a_rows`/`a_cols`.
+    pub a: &'a [F],
+    /// `df/du` at the structure's `b_rows`/`b_cols`.
+    pub b: &'a [F],
+    /// `df/ds`.
+    pub ds: &'a [F],
+    /// Weight of the interval's first control (`1 - sigma` under
+    /// first-order hold, 1 under zero-order hold).
+    pub lm: F,
+    /// Weight of the interval's second control (`sigma`, or 0).
+    pub lp: F,
+    /// First-order hold: `Bp` is integrated (it stays zero otherwise).
+    pub foh: bool,
+    st: &'a Structure<'a>,
+    pattern: &'a Pattern,
 }
 
 /// Why an interval could not be integrated.
@@ -377,7 +428,7 @@ impl<F: Float> Ctx<'_, '_, F> {
         dv: &mut [F],
         e: &mut Eval<'_, F>,
     ) -> Result<(), DiscretizeError> {
-        let (nx, nu, w) = (self.st.nx, self.st.nu, self.w);
+        let w = self.w;
         let (lm, lp) = if self.pattern.foh {
             (F::ONE - sigma, sigma)
         } else {
@@ -392,8 +443,36 @@ impl<F: Float> Ctx<'_, '_, F> {
         if !dynamics.eval(e.xs, e.u, self.s, e.f, e.a, e.b, e.ds) {
             return Err(DiscretizeError::Dynamics);
         }
+        let terms = Terms {
+            f: e.f,
+            a: e.a,
+            b: e.b,
+            ds: e.ds,
+            lm,
+            lp,
+            foh: self.pattern.foh,
+            st: self.st,
+            pattern: self.pattern,
+        };
+        dynamics.variational(&terms, v, dv)
+    }
+}
+
+impl<F: Float> Terms<'_, F> {
+    /// The derivative of [`Dynamics::variational`] by a loop over the
+    /// structure's entries: runs of up to four entries of one row of `A`
+    /// go through one pass over the columns that can be nonzero.
+    ///
+    /// # Errors
+    /// [`DiscretizeError::Length`] when a slice has the wrong length.
+    pub fn generic(&self, v: &[F], dv: &mut [F]) -> Result<(), DiscretizeError> {
+        let (nx, nu) = (self.st.nx, self.st.nu);
+        let w = self.st.width();
+        if v.len() != self.st.result_len() || dv.len() != v.len() {
+            return Err(DiscretizeError::Length);
+        }
         // dv = A * v[:, 1..] + [f | 0 | B lm | B lp | ds]
-        for (r, (&fr, &dr)) in e.f.iter().zip(e.ds.iter()).enumerate() {
+        for (r, (&fr, &dr)) in self.f.iter().zip(self.ds.iter()).enumerate() {
             let Some(row) = dv.get_mut(r * w..(r + 1) * w) else {
                 return Err(DiscretizeError::Length);
             };
@@ -408,7 +487,7 @@ impl<F: Float> Ctx<'_, '_, F> {
         // entries of one row go through one pass, in their order: the sums
         // start at zero, so they are never -0, and adding the zeros of the
         // rows that start later changes no bit.
-        let (rows, cols, vals) = (self.st.a_rows, self.st.a_cols, &*e.a);
+        let (rows, cols, vals) = (self.st.a_rows, self.st.a_cols, self.a);
         let mut k = 0;
         while let Some(&r) = rows.get(k) {
             let m = rows
@@ -461,14 +540,14 @@ impl<F: Float> Ctx<'_, '_, F> {
                 _ => return Err(DiscretizeError::Length),
             }
         }
-        for ((&r, &c), &val) in self.st.b_rows.iter().zip(self.st.b_cols).zip(e.b.iter()) {
+        for ((&r, &c), &val) in self.st.b_rows.iter().zip(self.st.b_cols).zip(self.b.iter()) {
             if let Some(x) = dv.get_mut(r * w + 1 + nx + c) {
-                *x += val * lm;
+                *x += val * self.lm;
             }
-            if self.pattern.foh
+            if self.foh
                 && let Some(x) = dv.get_mut(r * w + 1 + nx + nu + c)
             {
-                *x += val * lp;
+                *x += val * self.lp;
             }
         }
         Ok(())

@@ -11,6 +11,9 @@
 //! * `dynamics_jacobians(x, u, s, p, f, a, b, ds)`: also `a = df/dx`,
 //!   `b = df/du` in the sparsity `A_ROWS`/`A_COLS`, `B_ROWS`/`B_COLS`, and
 //!   the dilation column `ds = df/ds`;
+//! * `variational(v, f, a, b, ds, lm, lp, foh, dv)`: the derivative of the
+//!   discretization's augmented state as straight-line code over its
+//!   structural nonzeros (absent past [`MAX_VARIATIONAL_TERMS`]);
 //! * per nodal constraint `NAME`: `constraint_NAME(x, u, p, i, c)` and
 //!   `constraint_NAME_jacobian(x, u, p, i, c, jx, ju)` (element `i` of the
 //!   parameter array it runs over), with its index tables;
@@ -212,6 +215,231 @@ pub fn dynamics_op_counts(model: &Model) -> OpCounts {
     OpCounts {
         before_cse: before,
         after_cse: after,
+    }
+}
+
+/// Most multiply-adds of an emitted variational product
+/// ([`variational_product`]); a model with more keeps the runtime's
+/// generic loop over the sparsity tables.
+pub const MAX_VARIATIONAL_TERMS: usize = 4096;
+
+/// One entry of the variational product: `dv[index] = start + sum of
+/// a[k] * v[src]` over `terms` in order, plus `b[k] * weight` when `b` is
+/// set.
+struct ProductEntry {
+    index: usize,
+    start: Start,
+    terms: Vec<(usize, usize)>,
+    b: Option<usize>,
+}
+
+/// The first operand of a [`ProductEntry`].
+#[derive(Clone, Copy)]
+enum Start {
+    Zero,
+    /// `f[r]`.
+    F(usize),
+    /// `ds[r]`.
+    Ds(usize),
+}
+
+/// The straight-line product of `solver_core::discretize::Dynamics::variational`
+/// for the dynamics parts: `(always, foh_only, terms)`, the entries of
+/// `[x | Phi | Bm | S]` and of `Bp`, and the number of multiply-adds.
+///
+/// Only the entries of the augmented state that the sparsity of `A` and `B`
+/// can make nonzero are written, from the terms whose source entry can be
+/// nonzero; the structural zeros the runtime loop adds are exact zeros
+/// (`+0`, since every sum starts at zero), so they change no bit. The `S`
+/// column starts from `ds` and keeps every term of its row, as the runtime
+/// does, so a `-0` in `ds` ends as it would there.
+fn product_entries(
+    parts: &DynamicsParts,
+    dag: &Dag,
+    nx: usize,
+    nu: usize,
+) -> (Vec<ProductEntry>, Vec<ProductEntry>, usize) {
+    let w = 2 + nx + 2 * nu;
+    let reach = crate::scvx::transition_pattern(nx, &parts.a.rows, &parts.a.cols);
+    let ds_on: Vec<bool> = (0..nx)
+        .map(|r| {
+            dag.as_const(parts.ds[r]) != Some(0.0)
+                || parts
+                    .loops
+                    .iter()
+                    .any(|l| l.row == r && dag.as_const(l.ds) != Some(0.0))
+        })
+        .collect();
+    // gamma[i][j]: column j of Bm (and Bp) can be nonzero in row i
+    let gamma: Vec<Vec<bool>> = reach
+        .iter()
+        .map(|row| {
+            (0..nu)
+                .map(|j| {
+                    parts
+                        .b
+                        .rows
+                        .iter()
+                        .zip(&parts.b.cols)
+                        .any(|(&l, &c)| c == j && row[l])
+                })
+                .collect()
+        })
+        .collect();
+    let s_on: Vec<bool> = reach
+        .iter()
+        .map(|row| row.iter().zip(&ds_on).any(|(&r, &d)| r && d))
+        .collect();
+    let row_entries = |i: usize| {
+        parts
+            .a
+            .rows
+            .iter()
+            .zip(&parts.a.cols)
+            .enumerate()
+            .filter(move |(_, (r, _))| **r == i)
+            .map(|(k, (_, &c))| (k, c))
+    };
+    let b_entry = |i: usize, j: usize| {
+        parts
+            .b
+            .rows
+            .iter()
+            .zip(&parts.b.cols)
+            .position(|(&r, &c)| r == i && c == j)
+    };
+    let (mut always, mut foh) = (Vec::new(), Vec::new());
+    let mut count = 0;
+    for i in 0..nx {
+        always.push(ProductEntry {
+            index: i * w,
+            start: Start::F(i),
+            terms: Vec::new(),
+            b: None,
+        });
+        for j in (0..nx).filter(|&j| reach[i][j]) {
+            let terms: Vec<(usize, usize)> = row_entries(i)
+                .filter(|&(_, c)| reach[c][j])
+                .map(|(k, c)| (k, c * w + 1 + j))
+                .collect();
+            if !terms.is_empty() {
+                count += terms.len();
+                always.push(ProductEntry {
+                    index: i * w + 1 + j,
+                    start: Start::Zero,
+                    terms,
+                    b: None,
+                });
+            }
+        }
+        for (offset, list) in [(1 + nx, &mut always), (1 + nx + nu, &mut foh)] {
+            for j in (0..nu).filter(|&j| gamma[i][j]) {
+                let terms: Vec<(usize, usize)> = row_entries(i)
+                    .filter(|&(_, c)| gamma[c][j])
+                    .map(|(k, c)| (k, c * w + offset + j))
+                    .collect();
+                let b = b_entry(i, j);
+                if !terms.is_empty() || b.is_some() {
+                    count += terms.len() + usize::from(b.is_some());
+                    list.push(ProductEntry {
+                        index: i * w + offset + j,
+                        start: Start::Zero,
+                        terms,
+                        b,
+                    });
+                }
+            }
+        }
+        if s_on[i] {
+            let terms: Vec<(usize, usize)> =
+                row_entries(i).map(|(k, c)| (k, c * w + w - 1)).collect();
+            count += terms.len();
+            always.push(ProductEntry {
+                index: i * w + w - 1,
+                start: Start::Ds(i),
+                terms,
+                b: None,
+            });
+        }
+    }
+    (always, foh, count)
+}
+
+/// True when the model module has the straight-line `variational` product
+/// (at most [`MAX_VARIATIONAL_TERMS`] multiply-adds).
+pub fn has_variational_product(model: &Model) -> bool {
+    let mut dag = model.dag.clone();
+    let parts = dynamics_parts(model, &mut dag);
+    product_entries(&parts, &dag, model.nx, model.nu).2 <= MAX_VARIATIONAL_TERMS
+}
+
+/// The emitted `AUG_WIDTH`, `AUG_LEN` and `variational`, or nothing for a
+/// model past [`MAX_VARIATIONAL_TERMS`].
+fn variational_product(parts: &DynamicsParts, dag: &Dag, nx: usize, nu: usize) -> TokenStream {
+    let (always, foh, count) = product_entries(parts, dag, nx, nu);
+    if count > MAX_VARIATIONAL_TERMS {
+        return quote!();
+    }
+    let mut used = BTreeSet::new();
+    let mut store = |e: &ProductEntry, weight: &'static str| {
+        let i = usize_lit(e.index);
+        let mut sum = match e.start {
+            Start::Zero => quote!(0.0),
+            Start::F(r) => {
+                used.insert("f");
+                let r = usize_lit(r);
+                quote!(f[#r])
+            }
+            Start::Ds(r) => {
+                used.insert("ds");
+                let r = usize_lit(r);
+                quote!(ds[#r])
+            }
+        };
+        for &(k, src) in &e.terms {
+            used.insert("a");
+            used.insert("v");
+            let (k, src) = (usize_lit(k), usize_lit(src));
+            sum = quote!(#sum + a[#k] * v[#src]);
+        }
+        if let Some(k) = e.b {
+            used.insert("b");
+            used.insert(weight);
+            let (k, wt) = (usize_lit(k), ident(weight));
+            sum = quote!(#sum + b[#k] * #wt);
+        }
+        quote!(dv[#i] = #sum;)
+    };
+    let first: Vec<TokenStream> = always.iter().map(|e| store(e, "lm")).collect();
+    let second: Vec<TokenStream> = foh.iter().map(|e| store(e, "lp")).collect();
+    let second = if second.is_empty() {
+        quote!()
+    } else {
+        used.insert("foh");
+        quote!(if foh { #(#second)* })
+    };
+    let guard = unused_guard(&used, &["v", "f", "a", "b", "ds", "lm", "lp", "foh"]);
+    quote! {
+        /// Columns of one row of the augmented state `[x | Phi | Bm | Bp | S]`
+        /// of the discretization.
+        pub const AUG_WIDTH: usize = 2 + NX + 2 * NU;
+        /// Floats of the augmented state (`NX` rows of [`AUG_WIDTH`]).
+        pub const AUG_LEN: usize = NX * AUG_WIDTH;
+        /// The derivative of the augmented state `v` (row by row):
+        /// `dv = A v[:, 1..] + [f | 0 | B lm | B lp | ds]` with `f`, `a = df/dx`,
+        /// `b = df/du` and `ds` from [`dynamics_jacobians`]; `Bp` only when
+        /// `foh`. Writes only the entries the sparsity can make nonzero (the
+        /// others of `dv` stay as they are, zero for the integrator), each a
+        /// sum from zero in the order of `A_ROWS`.
+        #[allow(clippy::too_many_arguments)]
+        pub fn variational(
+            v: &[Real; AUG_LEN], f: &[Real; NX], a: &[Real; A_NNZ], b: &[Real; B_NNZ], ds: &[Real; NX],
+            lm: Real, lp: Real, foh: bool, dv: &mut [Real; AUG_LEN],
+        ) {
+            #guard
+            #(#first)*
+            #second
+        }
     }
 }
 
@@ -761,6 +989,7 @@ pub fn model_tokens_with(model: &Model, real: Real) -> TokenStream {
             }
         }
     };
+    let var_fn = variational_product(&parts, &dag, model.nx, model.nu);
     let a_nnz = usize_lit(parts.a.values.len());
     let b_nnz = usize_lit(parts.b.values.len());
     let a_rows = index_table(
@@ -1180,6 +1409,7 @@ pub fn model_tokens_with(model: &Model, real: Real) -> TokenStream {
 
         #dyn_fn
         #jac_fn
+        #var_fn
 
         /// How a constraint enters the convex subproblem.
         #[derive(Clone, Copy, Debug, PartialEq, Eq)]

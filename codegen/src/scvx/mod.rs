@@ -9,7 +9,7 @@
 //! [`SocpProblem`] and analyzes its KKT system. [`solver_source`] emits all of
 //! it as `const` tables together with the `Solver` type.
 
-use crate::problem::emit::{dynamics_parts, jacobian};
+use crate::problem::emit::{dynamics_parts, has_variational_product, jacobian};
 use crate::problem::lower::Model;
 use crate::problem::spec::{Class as SClass, FinalTime, Form as SForm, Norm, Place};
 use crate::socp::{Csc, KktAnalysis, SocpProblem, analyze, index_array};
@@ -395,6 +395,31 @@ pub fn solver_source(model: &Model) -> Result<String, String> {
 }
 
 fn solver_tokens(model: &Model, st: &ScvxStructure) -> TokenStream {
+    let variational = if has_variational_product(model) {
+        quote! {
+            fn variational(
+                &self,
+                t: &::solver_core::discretize::Terms<'_, Real>,
+                v: &[Real],
+                dv: &mut [Real],
+            ) -> Result<(), ::solver_core::discretize::DiscretizeError> {
+                let (Ok(v), Ok(f), Ok(a), Ok(b), Ok(ds), Ok(dv)) = (
+                    <&[Real; model::AUG_LEN]>::try_from(v),
+                    <&[Real; NX]>::try_from(t.f),
+                    <&[Real; model::A_NNZ]>::try_from(t.a),
+                    <&[Real; model::B_NNZ]>::try_from(t.b),
+                    <&[Real; NX]>::try_from(t.ds),
+                    <&mut [Real; model::AUG_LEN]>::try_from(dv),
+                ) else {
+                    return Err(::solver_core::discretize::DiscretizeError::Length);
+                };
+                model::variational(v, f, a, b, ds, t.lm, t.lp, t.foh, dv);
+                Ok(())
+            }
+        }
+    } else {
+        quote!()
+    };
     let pat = st.analysis.pattern();
     let d = pat.dims;
     let lay = &st.layout;
@@ -676,6 +701,7 @@ fn solver_tokens(model: &Model, st: &ScvxStructure) -> TokenStream {
                 model::dynamics_jacobians(x, u, s, self.0, f, a, b, ds);
                 true
             }
+            #variational
         }
 
         impl Model<Real> for Eval<'_> {

@@ -264,6 +264,63 @@ pub fn dynamics_jacobians(
     ds[3] = t11;
     ds[4] = t14;
 }
+/// Columns of one row of the augmented state `[x | Phi | Bm | Bp | S]`
+/// of the discretization.
+pub const AUG_WIDTH: usize = 2 + NX + 2 * NU;
+/// Floats of the augmented state (`NX` rows of [`AUG_WIDTH`]).
+pub const AUG_LEN: usize = NX * AUG_WIDTH;
+/// The derivative of the augmented state `v` (row by row):
+/// `dv = A v[:, 1..] + [f | 0 | B lm | B lp | ds]` with `f`, `a = df/dx`,
+/// `b = df/du` and `ds` from [`dynamics_jacobians`]; `Bp` only when
+/// `foh`. Writes only the entries the sparsity can make nonzero (the
+/// others of `dv` stay as they are, zero for the integrator), each a
+/// sum from zero in the order of `A_ROWS`.
+#[allow(clippy::too_many_arguments)]
+pub fn variational(
+    v: &[Real; AUG_LEN],
+    f: &[Real; NX],
+    a: &[Real; A_NNZ],
+    b: &[Real; B_NNZ],
+    ds: &[Real; NX],
+    lm: Real,
+    lp: Real,
+    foh: bool,
+    dv: &mut [Real; AUG_LEN],
+) {
+    dv[0] = f[0];
+    dv[3] = 0.0 + a[0] * v[25];
+    dv[6] = 0.0 + b[0] * lm;
+    dv[7] = 0.0 + a[0] * v[29];
+    dv[10] = ds[0] + a[0] * v[32];
+    dv[11] = f[1];
+    dv[14] = 0.0 + a[1] * v[25];
+    dv[17] = 0.0 + b[1] * lm;
+    dv[18] = 0.0 + a[1] * v[29];
+    dv[21] = ds[1] + a[1] * v[32];
+    dv[22] = f[2];
+    dv[29] = 0.0 + b[2] * lm;
+    dv[32] = ds[2];
+    dv[33] = f[3];
+    dv[34] = 0.0 + a[2] * v[1];
+    dv[35] = 0.0 + a[3] * v[13];
+    dv[36] = 0.0 + a[2] * v[3] + a[3] * v[14];
+    dv[39] = 0.0 + a[2] * v[6] + a[3] * v[17];
+    dv[40] = 0.0 + a[2] * v[7] + a[3] * v[18];
+    dv[43] = ds[3] + a[2] * v[10] + a[3] * v[21];
+    dv[44] = f[4];
+    dv[51] = 0.0 + b[3] * lm;
+    dv[54] = ds[4];
+    if foh {
+        dv[8] = 0.0 + b[0] * lp;
+        dv[9] = 0.0 + a[0] * v[31];
+        dv[19] = 0.0 + b[1] * lp;
+        dv[20] = 0.0 + a[1] * v[31];
+        dv[31] = 0.0 + b[2] * lp;
+        dv[41] = 0.0 + a[2] * v[8] + a[3] * v[19];
+        dv[42] = 0.0 + a[2] * v[9] + a[3] * v[20];
+        dv[53] = 0.0 + b[3] * lp;
+    }
+}
 /// How a constraint enters the convex subproblem.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ConstraintClass {

@@ -261,6 +261,46 @@ pub fn dynamics_jacobians(
     ds[1] = t15;
     ds[2] = t7;
 }
+/// Columns of one row of the augmented state `[x | Phi | Bm | Bp | S]`
+/// of the discretization.
+pub const AUG_WIDTH: usize = 2 + NX + 2 * NU;
+/// Floats of the augmented state (`NX` rows of [`AUG_WIDTH`]).
+pub const AUG_LEN: usize = NX * AUG_WIDTH;
+/// The derivative of the augmented state `v` (row by row):
+/// `dv = A v[:, 1..] + [f | 0 | B lm | B lp | ds]` with `f`, `a = df/dx`,
+/// `b = df/du` and `ds` from [`dynamics_jacobians`]; `Bp` only when
+/// `foh`. Writes only the entries the sparsity can make nonzero (the
+/// others of `dv` stay as they are, zero for the integrator), each a
+/// sum from zero in the order of `A_ROWS`.
+#[allow(clippy::too_many_arguments)]
+pub fn variational(
+    v: &[Real; AUG_LEN],
+    f: &[Real; NX],
+    a: &[Real; A_NNZ],
+    b: &[Real; B_NNZ],
+    ds: &[Real; NX],
+    lm: Real,
+    lp: Real,
+    foh: bool,
+    dv: &mut [Real; AUG_LEN],
+) {
+    dv[0] = f[0];
+    dv[3] = 0.0 + a[0] * v[17];
+    dv[4] = 0.0 + a[0] * v[18] + b[0] * lm;
+    dv[6] = ds[0] + a[0] * v[20];
+    dv[7] = f[1];
+    dv[10] = 0.0 + a[1] * v[17];
+    dv[11] = 0.0 + a[1] * v[18] + b[1] * lm;
+    dv[13] = ds[1] + a[1] * v[20];
+    dv[14] = f[2];
+    dv[18] = 0.0 + b[2] * lm;
+    dv[20] = ds[2];
+    if foh {
+        dv[5] = 0.0 + a[0] * v[19] + b[0] * lp;
+        dv[12] = 0.0 + a[1] * v[19] + b[1] * lp;
+        dv[19] = 0.0 + b[2] * lp;
+    }
+}
 /// How a constraint enters the convex subproblem.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ConstraintClass {

@@ -280,6 +280,59 @@ pub fn dynamics_jacobians(
     ds[2] = u[1];
     ds[3] = t15;
 }
+/// Columns of one row of the augmented state `[x | Phi | Bm | Bp | S]`
+/// of the discretization.
+pub const AUG_WIDTH: usize = 2 + NX + 2 * NU;
+/// Floats of the augmented state (`NX` rows of [`AUG_WIDTH`]).
+pub const AUG_LEN: usize = NX * AUG_WIDTH;
+/// The derivative of the augmented state `v` (row by row):
+/// `dv = A v[:, 1..] + [f | 0 | B lm | B lp | ds]` with `f`, `a = df/dx`,
+/// `b = df/du` and `ds` from [`dynamics_jacobians`]; `Bp` only when
+/// `foh`. Writes only the entries the sparsity can make nonzero (the
+/// others of `dv` stay as they are, zero for the integrator), each a
+/// sum from zero in the order of `A_ROWS`.
+#[allow(clippy::too_many_arguments)]
+pub fn variational(
+    v: &[Real; AUG_LEN],
+    f: &[Real; NX],
+    a: &[Real; A_NNZ],
+    b: &[Real; B_NNZ],
+    ds: &[Real; NX],
+    lm: Real,
+    lp: Real,
+    foh: bool,
+    dv: &mut [Real; AUG_LEN],
+) {
+    dv[0] = f[0];
+    dv[3] = 0.0 + a[0] * v[23];
+    dv[5] = 0.0 + b[0] * lm;
+    dv[6] = 0.0 + a[0] * v[26];
+    dv[9] = ds[0] + a[0] * v[29];
+    dv[10] = f[1];
+    dv[13] = 0.0 + a[1] * v[23];
+    dv[15] = 0.0 + b[1] * lm;
+    dv[16] = 0.0 + a[1] * v[26];
+    dv[19] = ds[1] + a[1] * v[29];
+    dv[20] = f[2];
+    dv[26] = 0.0 + b[2] * lm;
+    dv[29] = ds[2];
+    dv[30] = f[3];
+    dv[31] = 0.0 + a[2] * v[1];
+    dv[32] = 0.0 + a[3] * v[12];
+    dv[33] = 0.0 + a[2] * v[3] + a[3] * v[13];
+    dv[35] = 0.0 + a[2] * v[5] + a[3] * v[15];
+    dv[36] = 0.0 + a[2] * v[6] + a[3] * v[16];
+    dv[39] = ds[3] + a[2] * v[9] + a[3] * v[19];
+    if foh {
+        dv[7] = 0.0 + b[0] * lp;
+        dv[8] = 0.0 + a[0] * v[28];
+        dv[17] = 0.0 + b[1] * lp;
+        dv[18] = 0.0 + a[1] * v[28];
+        dv[28] = 0.0 + b[2] * lp;
+        dv[37] = 0.0 + a[2] * v[7] + a[3] * v[17];
+        dv[38] = 0.0 + a[2] * v[8] + a[3] * v[18];
+    }
+}
 /// How a constraint enters the convex subproblem.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ConstraintClass {

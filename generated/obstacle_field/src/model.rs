@@ -1643,6 +1643,79 @@ pub fn dynamics_jacobians(
         ds[6] += t162;
     }
 }
+/// Columns of one row of the augmented state `[x | Phi | Bm | Bp | S]`
+/// of the discretization.
+pub const AUG_WIDTH: usize = 2 + NX + 2 * NU;
+/// Floats of the augmented state (`NX` rows of [`AUG_WIDTH`]).
+pub const AUG_LEN: usize = NX * AUG_WIDTH;
+/// The derivative of the augmented state `v` (row by row):
+/// `dv = A v[:, 1..] + [f | 0 | B lm | B lp | ds]` with `f`, `a = df/dx`,
+/// `b = df/du` and `ds` from [`dynamics_jacobians`]; `Bp` only when
+/// `foh`. Writes only the entries the sparsity can make nonzero (the
+/// others of `dv` stay as they are, zero for the integrator), each a
+/// sum from zero in the order of `A_ROWS`.
+#[allow(clippy::too_many_arguments)]
+pub fn variational(
+    v: &[Real; AUG_LEN],
+    f: &[Real; NX],
+    a: &[Real; A_NNZ],
+    b: &[Real; B_NNZ],
+    ds: &[Real; NX],
+    lm: Real,
+    lp: Real,
+    foh: bool,
+    dv: &mut [Real; AUG_LEN],
+) {
+    dv[0] = f[0];
+    dv[4] = 0.0 + a[0] * v[49];
+    dv[8] = 0.0 + a[0] * v[53];
+    dv[14] = ds[0] + a[0] * v[59];
+    dv[15] = f[1];
+    dv[20] = 0.0 + a[1] * v[65];
+    dv[24] = 0.0 + a[1] * v[69];
+    dv[29] = ds[1] + a[1] * v[74];
+    dv[30] = f[2];
+    dv[36] = 0.0 + a[2] * v[81];
+    dv[40] = 0.0 + a[2] * v[85];
+    dv[44] = ds[2] + a[2] * v[89];
+    dv[45] = f[3];
+    dv[53] = 0.0 + b[0] * lm;
+    dv[59] = ds[3];
+    dv[60] = f[4];
+    dv[69] = 0.0 + b[1] * lm;
+    dv[74] = ds[4];
+    dv[75] = f[5];
+    dv[85] = 0.0 + b[2] * lm;
+    dv[89] = ds[5];
+    dv[90] = f[6];
+    dv[91] = 0.0 + a[3] * v[1];
+    dv[92] = 0.0 + a[4] * v[17];
+    dv[93] = 0.0 + a[5] * v[33];
+    dv[94] = 0.0 + a[3] * v[4] + a[6] * v[49];
+    dv[95] = 0.0 + a[4] * v[20] + a[7] * v[65];
+    dv[96] = 0.0 + a[5] * v[36] + a[8] * v[81];
+    dv[98] = 0.0 + a[3] * v[8] + a[6] * v[53] + b[3] * lm;
+    dv[99] = 0.0 + a[4] * v[24] + a[7] * v[69] + b[4] * lm;
+    dv[100] = 0.0 + a[5] * v[40] + a[8] * v[85] + b[5] * lm;
+    dv[104] = ds[6]
+        + a[3] * v[14]
+        + a[4] * v[29]
+        + a[5] * v[44]
+        + a[6] * v[59]
+        + a[7] * v[74]
+        + a[8] * v[89];
+    if foh {
+        dv[11] = 0.0 + a[0] * v[56];
+        dv[27] = 0.0 + a[1] * v[72];
+        dv[43] = 0.0 + a[2] * v[88];
+        dv[56] = 0.0 + b[0] * lp;
+        dv[72] = 0.0 + b[1] * lp;
+        dv[88] = 0.0 + b[2] * lp;
+        dv[101] = 0.0 + a[3] * v[11] + a[6] * v[56] + b[3] * lp;
+        dv[102] = 0.0 + a[4] * v[27] + a[7] * v[72] + b[4] * lp;
+        dv[103] = 0.0 + a[5] * v[43] + a[8] * v[88] + b[5] * lp;
+    }
+}
 /// How a constraint enters the convex subproblem.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ConstraintClass {

@@ -681,6 +681,25 @@ impl Dynamics<Real> for Eval<'_> {
         model::dynamics_jacobians(x, u, s, self.0, f, a, b, ds);
         true
     }
+    fn variational(
+        &self,
+        t: &::solver_core::discretize::Terms<'_, Real>,
+        v: &[Real],
+        dv: &mut [Real],
+    ) -> Result<(), ::solver_core::discretize::DiscretizeError> {
+        let (Ok(v), Ok(f), Ok(a), Ok(b), Ok(ds), Ok(dv)) = (
+            <&[Real; model::AUG_LEN]>::try_from(v),
+            <&[Real; NX]>::try_from(t.f),
+            <&[Real; model::A_NNZ]>::try_from(t.a),
+            <&[Real; model::B_NNZ]>::try_from(t.b),
+            <&[Real; NX]>::try_from(t.ds),
+            <&mut [Real; model::AUG_LEN]>::try_from(dv),
+        ) else {
+            return Err(::solver_core::discretize::DiscretizeError::Length);
+        };
+        model::variational(v, f, a, b, ds, t.lm, t.lp, t.foh, dv);
+        Ok(())
+    }
 }
 impl Model<Real> for Eval<'_> {
     #[allow(unused_variables)]

@@ -569,6 +569,69 @@ pub fn dynamics_jacobians(
         ds[4] += t141;
     }
 }
+/// Columns of one row of the augmented state `[x | Phi | Bm | Bp | S]`
+/// of the discretization.
+pub const AUG_WIDTH: usize = 2 + NX + 2 * NU;
+/// Floats of the augmented state (`NX` rows of [`AUG_WIDTH`]).
+pub const AUG_LEN: usize = NX * AUG_WIDTH;
+/// The derivative of the augmented state `v` (row by row):
+/// `dv = A v[:, 1..] + [f | 0 | B lm | B lp | ds]` with `f`, `a = df/dx`,
+/// `b = df/du` and `ds` from [`dynamics_jacobians`]; `Bp` only when
+/// `foh`. Writes only the entries the sparsity can make nonzero (the
+/// others of `dv` stay as they are, zero for the integrator), each a
+/// sum from zero in the order of `A_ROWS`.
+#[allow(clippy::too_many_arguments)]
+pub fn variational(
+    v: &[Real; AUG_LEN],
+    f: &[Real; NX],
+    a: &[Real; A_NNZ],
+    b: &[Real; B_NNZ],
+    ds: &[Real; NX],
+    lm: Real,
+    lp: Real,
+    foh: bool,
+    dv: &mut [Real; AUG_LEN],
+) {
+    dv[0] = f[0];
+    dv[3] = 0.0 + a[0] * v[25];
+    dv[4] = 0.0 + a[0] * v[26] + a[1] * v[37];
+    dv[6] = 0.0 + a[0] * v[28] + a[1] * v[39];
+    dv[7] = 0.0 + a[0] * v[29];
+    dv[10] = ds[0] + a[0] * v[32] + a[1] * v[43];
+    dv[11] = f[1];
+    dv[14] = 0.0 + a[2] * v[25];
+    dv[15] = 0.0 + a[2] * v[26] + a[3] * v[37];
+    dv[17] = 0.0 + a[2] * v[28] + a[3] * v[39];
+    dv[18] = 0.0 + a[2] * v[29];
+    dv[21] = ds[1] + a[2] * v[32] + a[3] * v[43];
+    dv[22] = f[2];
+    dv[26] = 0.0 + a[4] * v[37];
+    dv[28] = 0.0 + a[4] * v[39];
+    dv[29] = 0.0 + b[0] * lm;
+    dv[32] = ds[2] + a[4] * v[43];
+    dv[33] = f[3];
+    dv[39] = 0.0 + b[1] * lm;
+    dv[43] = ds[3];
+    dv[44] = f[4];
+    dv[45] = 0.0 + a[5] * v[1];
+    dv[46] = 0.0 + a[6] * v[13];
+    dv[47] = 0.0 + a[5] * v[3] + a[6] * v[14] + a[7] * v[25];
+    dv[48] = 0.0 + a[5] * v[4] + a[6] * v[15] + a[7] * v[26] + a[8] * v[37];
+    dv[50] = 0.0 + a[5] * v[6] + a[6] * v[17] + a[7] * v[28] + a[8] * v[39];
+    dv[51] = 0.0 + a[5] * v[7] + a[6] * v[18] + a[7] * v[29];
+    dv[54] = ds[4] + a[5] * v[10] + a[6] * v[21] + a[7] * v[32] + a[8] * v[43];
+    if foh {
+        dv[8] = 0.0 + a[0] * v[30] + a[1] * v[41];
+        dv[9] = 0.0 + a[0] * v[31];
+        dv[19] = 0.0 + a[2] * v[30] + a[3] * v[41];
+        dv[20] = 0.0 + a[2] * v[31];
+        dv[30] = 0.0 + a[4] * v[41];
+        dv[31] = 0.0 + b[0] * lp;
+        dv[41] = 0.0 + b[1] * lp;
+        dv[52] = 0.0 + a[5] * v[8] + a[6] * v[19] + a[7] * v[30] + a[8] * v[41];
+        dv[53] = 0.0 + a[5] * v[9] + a[6] * v[20] + a[7] * v[31];
+    }
+}
 /// How a constraint enters the convex subproblem.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ConstraintClass {

@@ -536,6 +536,112 @@ pub fn dynamics_jacobians(
     ds[6] = t16;
     ds[7] = t44;
 }
+/// Columns of one row of the augmented state `[x | Phi | Bm | Bp | S]`
+/// of the discretization.
+pub const AUG_WIDTH: usize = 2 + NX + 2 * NU;
+/// Floats of the augmented state (`NX` rows of [`AUG_WIDTH`]).
+pub const AUG_LEN: usize = NX * AUG_WIDTH;
+/// The derivative of the augmented state `v` (row by row):
+/// `dv = A v[:, 1..] + [f | 0 | B lm | B lp | ds]` with `f`, `a = df/dx`,
+/// `b = df/du` and `ds` from [`dynamics_jacobians`]; `Bp` only when
+/// `foh`. Writes only the entries the sparsity can make nonzero (the
+/// others of `dv` stay as they are, zero for the integrator), each a
+/// sum from zero in the order of `A_ROWS`.
+#[allow(clippy::too_many_arguments)]
+pub fn variational(
+    v: &[Real; AUG_LEN],
+    f: &[Real; NX],
+    a: &[Real; A_NNZ],
+    b: &[Real; B_NNZ],
+    ds: &[Real; NX],
+    lm: Real,
+    lp: Real,
+    foh: bool,
+    dv: &mut [Real; AUG_LEN],
+) {
+    dv[0] = f[0];
+    dv[4] = 0.0 + a[0] * v[52];
+    dv[7] = 0.0 + a[0] * v[55];
+    dv[9] = 0.0 + a[0] * v[57];
+    dv[10] = 0.0 + a[0] * v[58];
+    dv[11] = 0.0 + a[0] * v[59];
+    dv[15] = ds[0] + a[0] * v[63];
+    dv[16] = f[1];
+    dv[21] = 0.0 + a[1] * v[69];
+    dv[23] = 0.0 + a[1] * v[71];
+    dv[25] = 0.0 + a[1] * v[73];
+    dv[26] = 0.0 + a[1] * v[74];
+    dv[27] = 0.0 + a[1] * v[75];
+    dv[31] = ds[1] + a[1] * v[79];
+    dv[32] = f[2];
+    dv[38] = 0.0 + a[2] * v[86];
+    dv[39] = 0.0 + a[2] * v[87];
+    dv[41] = 0.0 + a[2] * v[89];
+    dv[42] = 0.0 + a[2] * v[90];
+    dv[43] = 0.0 + a[2] * v[91];
+    dv[47] = ds[2] + a[2] * v[95];
+    dv[48] = f[3];
+    dv[55] = 0.0 + a[3] * v[103];
+    dv[57] = 0.0 + a[3] * v[105] + b[0] * lm;
+    dv[58] = 0.0 + a[3] * v[106];
+    dv[59] = 0.0 + a[3] * v[107];
+    dv[63] = ds[3] + a[3] * v[111];
+    dv[64] = f[4];
+    dv[71] = 0.0 + a[4] * v[103];
+    dv[73] = 0.0 + a[4] * v[105];
+    dv[74] = 0.0 + a[4] * v[106] + b[1] * lm;
+    dv[75] = 0.0 + a[4] * v[107];
+    dv[79] = ds[4] + a[4] * v[111];
+    dv[80] = f[5];
+    dv[87] = 0.0 + a[5] * v[103];
+    dv[89] = 0.0 + a[5] * v[105];
+    dv[90] = 0.0 + a[5] * v[106];
+    dv[91] = 0.0 + a[5] * v[107] + b[2] * lm;
+    dv[95] = ds[5] + a[5] * v[111];
+    dv[96] = f[6];
+    dv[105] = 0.0 + b[3] * lm;
+    dv[106] = 0.0 + b[4] * lm;
+    dv[107] = 0.0 + b[5] * lm;
+    dv[111] = ds[6];
+    dv[112] = f[7];
+    dv[113] = 0.0 + a[6] * v[1];
+    dv[114] = 0.0 + a[7] * v[18];
+    dv[115] = 0.0 + a[8] * v[35];
+    dv[116] = 0.0 + a[6] * v[4];
+    dv[117] = 0.0 + a[7] * v[21];
+    dv[118] = 0.0 + a[8] * v[38];
+    dv[119] = 0.0 + a[6] * v[7] + a[7] * v[23] + a[8] * v[39];
+    dv[121] = 0.0 + a[6] * v[9] + a[7] * v[25] + a[8] * v[41] + b[6] * lm;
+    dv[122] = 0.0 + a[6] * v[10] + a[7] * v[26] + a[8] * v[42] + b[7] * lm;
+    dv[123] = 0.0 + a[6] * v[11] + a[7] * v[27] + a[8] * v[43] + b[8] * lm;
+    dv[127] = ds[7] + a[6] * v[15] + a[7] * v[31] + a[8] * v[47];
+    if foh {
+        dv[12] = 0.0 + a[0] * v[60];
+        dv[13] = 0.0 + a[0] * v[61];
+        dv[14] = 0.0 + a[0] * v[62];
+        dv[28] = 0.0 + a[1] * v[76];
+        dv[29] = 0.0 + a[1] * v[77];
+        dv[30] = 0.0 + a[1] * v[78];
+        dv[44] = 0.0 + a[2] * v[92];
+        dv[45] = 0.0 + a[2] * v[93];
+        dv[46] = 0.0 + a[2] * v[94];
+        dv[60] = 0.0 + a[3] * v[108] + b[0] * lp;
+        dv[61] = 0.0 + a[3] * v[109];
+        dv[62] = 0.0 + a[3] * v[110];
+        dv[76] = 0.0 + a[4] * v[108];
+        dv[77] = 0.0 + a[4] * v[109] + b[1] * lp;
+        dv[78] = 0.0 + a[4] * v[110];
+        dv[92] = 0.0 + a[5] * v[108];
+        dv[93] = 0.0 + a[5] * v[109];
+        dv[94] = 0.0 + a[5] * v[110] + b[2] * lp;
+        dv[108] = 0.0 + b[3] * lp;
+        dv[109] = 0.0 + b[4] * lp;
+        dv[110] = 0.0 + b[5] * lp;
+        dv[124] = 0.0 + a[6] * v[12] + a[7] * v[28] + a[8] * v[44] + b[6] * lp;
+        dv[125] = 0.0 + a[6] * v[13] + a[7] * v[29] + a[8] * v[45] + b[7] * lp;
+        dv[126] = 0.0 + a[6] * v[14] + a[7] * v[30] + a[8] * v[46] + b[8] * lp;
+    }
+}
 /// How a constraint enters the convex subproblem.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ConstraintClass {
