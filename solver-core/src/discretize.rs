@@ -100,8 +100,11 @@ pub trait Dynamics<F> {
 
     /// Writes the derivative `dv = A v[:, 1..] + [f | 0 | B lm | B lp | ds]`
     /// of the augmented state `v` (both [`Structure::result_len`] floats,
-    /// row by row) from the evaluated `terms`. `dv` is zero on entry;
-    /// entries that the sparsity keeps zero may be left untouched.
+    /// row by row) from the evaluated `terms`. On entry `dv` holds zeros or
+    /// what the previous call of this method wrote into it, and the result
+    /// must not depend on which: an entry that is written at all is
+    /// written at every call, one that the sparsity keeps zero may be left
+    /// untouched.
     ///
     /// The default is [`Terms::generic`], a loop over the sparsity tables.
     /// An override (a generated straight-line product) must give the same
@@ -257,8 +260,8 @@ pub(crate) fn integrate_in<F: Float, D: Dynamics<F>>(
             *e = F::ONE;
         }
     }
-    // the derivative accumulates into a zero `k`; each combination of the
-    // stages leaves it zero again
+    // `k` holds zeros before the first derivative and every derivative's
+    // result after it (see `Dynamics::variational`)
     k.iter_mut().for_each(|e| *e = F::ZERO);
     let h = dtau / F::from_usize(substeps);
     let half = F::from_f64(0.5);
@@ -283,11 +286,10 @@ pub(crate) fn integrate_in<F: Float, D: Dynamics<F>>(
             .iter_mut()
             .zip(stage.iter_mut())
             .zip(v.iter())
-            .zip(k.iter_mut())
+            .zip(k.iter())
         {
             *ac = *ki;
             *st = vi + half * h * *ki;
-            *ki = F::ZERO;
         }
         // k2 at the midpoint
         let mid = sigma0 + half * dsig;
@@ -296,11 +298,10 @@ pub(crate) fn integrate_in<F: Float, D: Dynamics<F>>(
             .iter_mut()
             .zip(stage.iter_mut())
             .zip(v.iter())
-            .zip(k.iter_mut())
+            .zip(k.iter())
         {
             *ac += two * *ki;
             *st = vi + half * h * *ki;
-            *ki = F::ZERO;
         }
         // k3 at the midpoint
         ctx.derivative(dynamics, stage, mid, k, &mut eval)?;
@@ -308,18 +309,16 @@ pub(crate) fn integrate_in<F: Float, D: Dynamics<F>>(
             .iter_mut()
             .zip(stage.iter_mut())
             .zip(v.iter())
-            .zip(k.iter_mut())
+            .zip(k.iter())
         {
             *ac += two * *ki;
             *st = vi + h * *ki;
-            *ki = F::ZERO;
         }
         // k4 at the end
         ctx.derivative(dynamics, stage, sigma0 + dsig, k, &mut eval)?;
-        for ((ac, vi), ki) in acc.iter_mut().zip(v.iter_mut()).zip(k.iter_mut()) {
+        for ((ac, vi), ki) in acc.iter_mut().zip(v.iter_mut()).zip(k.iter()) {
             *ac += *ki;
             *vi += h * sixth * *ac;
-            *ki = F::ZERO;
         }
     }
     if !v.iter().all(|e| e.is_finite()) {
@@ -419,7 +418,8 @@ struct Ctx<'s, 'a, F> {
 
 impl<F: Float> Ctx<'_, '_, F> {
     /// Derivative of the augmented state `v` at interval fraction `sigma`,
-    /// accumulated into `dv`, which is zero on entry.
+    /// written into `dv` (see [`Dynamics::variational`] for what it holds
+    /// on entry).
     fn derivative<D: Dynamics<F>>(
         &self,
         dynamics: &D,
@@ -471,6 +471,8 @@ impl<F: Float> Terms<'_, F> {
         if v.len() != self.st.result_len() || dv.len() != v.len() {
             return Err(DiscretizeError::Length);
         }
+        // the sums below start from zero
+        dv.iter_mut().for_each(|e| *e = F::ZERO);
         // dv = A * v[:, 1..] + [f | 0 | B lm | B lp | ds]
         for (r, (&fr, &dr)) in self.f.iter().zip(self.ds.iter()).enumerate() {
             let Some(row) = dv.get_mut(r * w..(r + 1) * w) else {
