@@ -69,20 +69,17 @@ pub(crate) fn factor<F: Float>(
                 dk -= eliminate_column(pat, j, pos, lx, dinv, y)?;
             }
         } else {
-            let mut skip = 0usize;
-            for (t, (&j, &pos)) in cols.iter().zip(poss).enumerate() {
-                if skip > 0 {
-                    skip -= 1;
-                    continue;
-                }
+            let mut t = 0;
+            while let (Some(&j), Some(&pos)) = (cols.get(t), poss.get(t)) {
                 // row k holds every column of j's supernode up to itself
                 let end = pat.l_snode.get(j).map_or(0, |&e| e.min(k));
                 if end > j + 1 {
                     let run = poss.get(t..t + (end - j))?;
                     eliminate_supernode(pat, j, run, lx, dinv, y, &mut dk)?;
-                    skip = end - j - 1;
+                    t += end - j;
                 } else {
                     dk -= eliminate_column(pat, j, pos, lx, dinv, y)?;
+                    t += 1;
                 }
             }
         }
@@ -126,14 +123,15 @@ fn eliminate_column<F: Float>(
 }
 
 /// Applies the run of supernode columns `j..j + run.len()` to the row being
-/// factored, `run` holding the slots of `L(k, j..)`: the unit lower
-/// triangle on the run's own entries of `y`, then the rows the run's columns
-/// share above `k` (those of its last column stored before
-/// `L(k, j + w - 1)`), in blocks of four columns. Subtracts the run's
-/// contributions from the pivot `dk`.
+/// factored, `run` holding the slots of `L(k, j..)`, in blocks of up to
+/// [`BLOCK`] columns: the block's own unit lower triangle on its entries of
+/// `y`, then every row its columns hold above `k` (the rest of the run's
+/// triangle and the rows the supernode shares below it). Stores the block's
+/// entries of row `k` and subtracts their contributions from the pivot `dk`.
 ///
-/// Column `j + q` of a supernode stores rows `j + q + 1 .. j + w` first
-/// (its part of the triangle), then the shared rows.
+/// Column `c` of a supernode ending at `e` stores rows `c + 1 .. e` first,
+/// then the shared rows, so the rows a block's columns hold above `k`, past
+/// the block, are those its last column stores before `L(k, c)`.
 #[inline(never)]
 fn eliminate_supernode<F: Float>(
     pat: &KktPattern<'_>,
@@ -146,97 +144,84 @@ fn eliminate_supernode<F: Float>(
 ) -> Option<()> {
     let w = run.len();
     let cp = pat.l_colptr.get(j..j + w)?;
-    let c_last = *cp.last()?;
-    let p_last = *run.last()?;
-    let m = p_last.checked_sub(c_last)?;
-    let rows = pat.l_rowval.get(c_last..p_last)?;
     let mut q = 0;
     while q < w {
         let b = (w - q).min(BLOCK);
-        let mut v = [F::ZERO; BLOCK];
-        let mut tri: [&[F]; BLOCK] = [&[]; BLOCK];
-        let mut shared: [&[F]; BLOCK] = [&[]; BLOCK];
-        let ys = y.get_mut(j + q..j + w)?;
-        // the block's own small triangle, then its columns' two segments
-        for a in 0..b {
-            let c = *cp.get(q + a)?;
-            let own = lx.get(c..c + (b - 1 - a))?;
-            let va = *ys.get(a)?;
-            for (t, l) in ys.get_mut(a + 1..b)?.iter_mut().zip(own) {
-                *t -= *l * va;
-            }
-            *v.get_mut(a)? = va;
-            let start = c + (b - 1 - a);
-            let (below, rest) = lx.get(start..)?.split_at_checked(w - q - b)?;
-            *tri.get_mut(a)? = below;
-            *shared.get_mut(a)? = rest.get(..m)?;
-        }
-        // the triangle rows below the block, then the shared rows
-        let ys = ys.get_mut(b..)?;
         match b {
-            4 => {
-                let it = ys
-                    .iter_mut()
-                    .zip(tri[0])
-                    .zip(tri[1])
-                    .zip(tri[2])
-                    .zip(tri[3]);
-                for ((((t, &l0), &l1), &l2), &l3) in it {
-                    *t = *t - l0 * v[0] - l1 * v[1] - l2 * v[2] - l3 * v[3];
-                }
-                let it = rows.iter().zip(shared[0]).zip(shared[1]).zip(shared[2]);
-                for ((((&r, &l0), &l1), &l2), &l3) in it.zip(shared[3]) {
-                    if let Some(t) = y.get_mut(r) {
-                        *t = *t - l0 * v[0] - l1 * v[1] - l2 * v[2] - l3 * v[3];
-                    }
-                }
-            }
-            3 => {
-                let it = ys.iter_mut().zip(tri[0]).zip(tri[1]).zip(tri[2]);
-                for (((t, &l0), &l1), &l2) in it {
-                    *t = *t - l0 * v[0] - l1 * v[1] - l2 * v[2];
-                }
-                let it = rows.iter().zip(shared[0]).zip(shared[1]).zip(shared[2]);
-                for (((&r, &l0), &l1), &l2) in it {
-                    if let Some(t) = y.get_mut(r) {
-                        *t = *t - l0 * v[0] - l1 * v[1] - l2 * v[2];
-                    }
-                }
-            }
-            2 => {
-                for ((t, &l0), &l1) in ys.iter_mut().zip(tri[0]).zip(tri[1]) {
-                    *t = *t - l0 * v[0] - l1 * v[1];
-                }
-                for ((&r, &l0), &l1) in rows.iter().zip(shared[0]).zip(shared[1]) {
-                    if let Some(t) = y.get_mut(r) {
-                        *t = *t - l0 * v[0] - l1 * v[1];
-                    }
-                }
-            }
-            _ => {
-                for (t, &l0) in ys.iter_mut().zip(tri[0]) {
-                    *t -= l0 * v[0];
-                }
-                for (&r, &l0) in rows.iter().zip(shared[0]) {
-                    if let Some(t) = y.get_mut(r) {
-                        *t -= l0 * v[0];
-                    }
-                }
-            }
+            8 => eliminate_block::<F, 8>(pat, j + q, cp.get(q..)?, run.get(q..)?, lx, dinv, y, dk)?,
+            7 => eliminate_block::<F, 7>(pat, j + q, cp.get(q..)?, run.get(q..)?, lx, dinv, y, dk)?,
+            6 => eliminate_block::<F, 6>(pat, j + q, cp.get(q..)?, run.get(q..)?, lx, dinv, y, dk)?,
+            5 => eliminate_block::<F, 5>(pat, j + q, cp.get(q..)?, run.get(q..)?, lx, dinv, y, dk)?,
+            4 => eliminate_block::<F, 4>(pat, j + q, cp.get(q..)?, run.get(q..)?, lx, dinv, y, dk)?,
+            3 => eliminate_block::<F, 3>(pat, j + q, cp.get(q..)?, run.get(q..)?, lx, dinv, y, dk)?,
+            2 => eliminate_block::<F, 2>(pat, j + q, cp.get(q..)?, run.get(q..)?, lx, dinv, y, dk)?,
+            _ => eliminate_block::<F, 1>(pat, j + q, cp.get(q..)?, run.get(q..)?, lx, dinv, y, dk)?,
         }
         q += b;
     }
-    for (q, &pos) in run.iter().enumerate() {
-        let yi = core::mem::replace(y.get_mut(j + q)?, F::ZERO);
-        let lki = yi * *dinv.get(j + q)?;
+    Some(())
+}
+
+/// One block of [`eliminate_supernode`]: columns `j..j + B`, their column
+/// pointers `cp` and row-`k` slots `run` (both starting at column `j`).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn eliminate_block<F: Float, const B: usize>(
+    pat: &KktPattern<'_>,
+    j: usize,
+    cp: &[usize],
+    run: &[usize],
+    lx: &mut [F],
+    dinv: &[F],
+    y: &mut [F],
+    dk: &mut F,
+) -> Option<()> {
+    let mut v = [F::ZERO; B];
+    {
+        // the block's own triangle: row j + t of column j + a sits at
+        // cp[a] + (t - a - 1)
+        let ys = y.get_mut(j..j + B)?;
+        for a in 0..B {
+            let c = *cp.get(a)?;
+            let own = lx.get(c..c + (B - 1 - a))?;
+            let va = *ys.get(a)?;
+            for (t, l) in ys.get_mut(a + 1..)?.iter_mut().zip(own) {
+                *t -= *l * va;
+            }
+            *v.get_mut(a)? = va;
+        }
+    }
+    let c_last = *cp.get(B - 1)?;
+    let p_last = *run.get(B - 1)?;
+    let n = p_last.checked_sub(c_last)?;
+    let rows = pat.l_rowval.get(c_last..p_last)?;
+    let mut seg: [&[F]; B] = [&[]; B];
+    for (a, s) in seg.iter_mut().enumerate() {
+        let start = cp.get(a)? + (B - 1 - a);
+        *s = lx.get(start..start + n)?;
+    }
+    for (i, &r) in rows.iter().enumerate() {
+        if let Some(t) = y.get_mut(r) {
+            let mut acc = *t;
+            for (s, &va) in seg.iter().zip(&v) {
+                acc -= s.get(i).copied().unwrap_or(F::ZERO) * va;
+            }
+            *t = acc;
+        }
+    }
+    let ys = y.get_mut(j..j + B)?;
+    let dv = dinv.get(j..j + B)?;
+    for (((t, &va), &di), &pos) in ys.iter_mut().zip(&v).zip(dv).zip(run) {
+        *t = F::ZERO;
+        let lki = va * di;
         *lx.get_mut(pos)? = lki;
-        *dk -= lki * yi;
+        *dk -= lki * va;
     }
     Some(())
 }
 
 /// Columns per block of the supernodal kernel.
-const BLOCK: usize = 4;
+const BLOCK: usize = 8;
 
 /// Solves `L D L' x = b` in place (permuted ordering).
 pub(crate) fn solve_in_place<F: Float>(pat: &KktPattern<'_>, lx: &[F], dinv: &[F], x: &mut [F]) {
