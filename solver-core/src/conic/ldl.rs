@@ -44,26 +44,24 @@ pub(crate) fn factor<F: Float>(
     for v in y.iter_mut() {
         *v = F::ZERO;
     }
-    for k in 0..nk {
-        let c0 = *pat.kkt_colptr.get(k)?;
-        let c1 = *pat.kkt_colptr.get(k + 1)?;
+    let kkt_cols = pat.kkt_colptr.get(..=nk)?.windows(2);
+    let l_rows = pat.lrow_ptr.get(..=nk)?.windows(2);
+    let d = d.get_mut(..nk)?;
+    for (k, ((kw, lw), dk_out)) in kkt_cols.zip(l_rows).zip(d.iter_mut()).enumerate() {
         // the column ends with its diagonal (checked with the pattern)
-        let last = c1.checked_sub(1)?;
+        let last = kw[1].checked_sub(1)?;
         let mut dk = *kval.get(last)?;
-        for (r, v) in pat
-            .kkt_rowval
-            .get(c0..last)?
-            .iter()
-            .zip(kval.get(c0..last)?)
-        {
+        let rows = pat.kkt_rowval.get(kw[0]..last)?;
+        for (r, v) in rows.iter().zip(kval.get(kw[0]..last)?) {
             if let Some(yr) = y.get_mut(*r) {
                 *yr = *v;
             }
         }
-        let r0 = *pat.lrow_ptr.get(k)?;
-        let r1 = *pat.lrow_ptr.get(k + 1)?;
-        let cols = pat.lrow_col.get(r0..r1)?;
-        let poss = pat.lrow_pos.get(r0..r1)?;
+        let cols = pat.lrow_col.get(lw[0]..lw[1])?;
+        let poss = pat.lrow_pos.get(lw[0]..lw[1])?;
+        // the pivots before k, and k's own
+        let (dinv_done, dinv_k) = dinv.split_at_mut_checked(k)?;
+        let dinv = &*dinv_done;
         if pat.l_snode.is_empty() {
             for (&j, &pos) in cols.iter().zip(poss) {
                 dk -= eliminate_column(pat, j, pos, lx, dinv, y)?;
@@ -91,8 +89,8 @@ pub(crate) fn factor<F: Float>(
             dk = if pos { delta } else { -delta };
             regularized += 1;
         }
-        *d.get_mut(k)? = dk;
-        *dinv.get_mut(k)? = F::ONE / dk;
+        *dk_out = dk;
+        *dinv_k.first_mut()? = F::ONE / dk;
     }
     Some(FactorStats { regularized })
 }
@@ -223,20 +221,67 @@ fn eliminate_block<F: Float, const B: usize>(
 /// Columns per block of the supernodal kernel.
 const BLOCK: usize = 8;
 
+/// Column `j` of `L` as (row indices, values), consuming the columns from
+/// the front of `rows`/`vals`; the pattern's column pointers start at zero
+/// and are monotone ([`KktPattern::check`]), so columns are contiguous.
+#[inline(always)]
+fn next_column<'a, F>(
+    rows: &mut &'a [usize],
+    vals: &mut &'a [F],
+    len: usize,
+) -> Option<(&'a [usize], &'a [F])> {
+    let (r, rr) = rows.split_at_checked(len)?;
+    let (v, vr) = vals.split_at_checked(len)?;
+    *rows = rr;
+    *vals = vr;
+    Some((r, v))
+}
+
+/// As [`next_column`], consuming the columns from the back.
+#[inline(always)]
+fn prev_column<'a, F>(
+    rows: &mut &'a [usize],
+    vals: &mut &'a [F],
+    len: usize,
+) -> Option<(&'a [usize], &'a [F])> {
+    let (rr, r) = rows.split_at_checked(rows.len().checked_sub(len)?)?;
+    let (vr, v) = vals.split_at_checked(vals.len().checked_sub(len)?)?;
+    *rows = rr;
+    *vals = vr;
+    Some((r, v))
+}
+
+/// The factor's column pointers, row indices and values, of one length each.
+fn factor_slices<'a, F>(
+    pat: &KktPattern<'a>,
+    lx: &'a [F],
+) -> Option<(&'a [usize], &'a [usize], &'a [F])> {
+    let nk = pat.dims.kkt_dim();
+    let colptr = pat.l_colptr.get(..=nk)?;
+    let nnz = *colptr.last()?;
+    (colptr.first() == Some(&0)).then_some(())?;
+    Some((colptr, pat.l_rowval.get(..nnz)?, lx.get(..nnz)?))
+}
+
 /// Solves `L D L' x = b` in place (permuted ordering).
 pub(crate) fn solve_in_place<F: Float>(pat: &KktPattern<'_>, lx: &[F], dinv: &[F], x: &mut [F]) {
     let nk = pat.dims.kkt_dim();
-    let (Some(colptr), Some(x)) = (pat.l_colptr.get(..=nk), x.get_mut(..nk)) else {
+    let (Some((colptr, rowval, lxs)), Some(x), Some(dinv)) =
+        (factor_slices(pat, lx), x.get_mut(..nk), dinv.get(..nk))
+    else {
         return;
     };
+    let (mut rows_left, mut vals_left) = (rowval, lxs);
     for (j, w) in colptr.windows(2).enumerate() {
+        let Some((rows, vals)) =
+            next_column(&mut rows_left, &mut vals_left, w[1].wrapping_sub(w[0]))
+        else {
+            return;
+        };
         let xj = x.get(j).copied().unwrap_or(F::ZERO);
         if xj == F::ZERO {
             continue;
         }
-        let (Some(rows), Some(vals)) = (pat.l_rowval.get(w[0]..w[1]), lx.get(w[0]..w[1])) else {
-            return;
-        };
         for (r, l) in rows.iter().zip(vals) {
             if let Some(xr) = x.get_mut(*r) {
                 *xr -= *l * xj;
@@ -244,12 +289,14 @@ pub(crate) fn solve_in_place<F: Float>(pat: &KktPattern<'_>, lx: &[F], dinv: &[F
         }
     }
     // diagonal and backward substitution in one sweep
-    for (j, w) in colptr.windows(2).enumerate().rev() {
-        let (Some(rows), Some(vals)) = (pat.l_rowval.get(w[0]..w[1]), lx.get(w[0]..w[1])) else {
+    let (mut rows_left, mut vals_left) = (rowval, lxs);
+    for (j, (w, &dj)) in colptr.windows(2).zip(dinv).enumerate().rev() {
+        let Some((rows, vals)) =
+            prev_column(&mut rows_left, &mut vals_left, w[1].wrapping_sub(w[0]))
+        else {
             return;
         };
-        let mut acc =
-            x.get(j).copied().unwrap_or(F::ZERO) * dinv.get(j).copied().unwrap_or(F::ZERO);
+        let mut acc = x.get(j).copied().unwrap_or(F::ZERO) * dj;
         for (r, l) in rows.iter().zip(vals) {
             acc -= *l * x.get(*r).copied().unwrap_or(F::ZERO);
         }
