@@ -322,23 +322,33 @@ pub(crate) fn solve_pair_in_place<F: Float>(
     let Some(colptr) = pat.l_colptr.get(..=nk) else {
         return;
     };
-    for (j, w) in colptr.windows(2).enumerate() {
-        let (a, b) = match xx.get(2 * j..2 * j + 2) {
-            Some(p) => (p[0], p[1]),
-            None => return,
-        };
-        if a == F::ZERO && b == F::ZERO {
+    let mut j = 0;
+    while j < nk {
+        let e = pat.l_snode.get(j).map_or(j + 1, |&e| e.clamp(j + 1, nk));
+        if e == j + 1 {
+            forward_column_pair(pat, colptr, lx, xx, j);
+            j = e;
             continue;
         }
-        let (Some(rows), Some(vals)) = (pat.l_rowval.get(w[0]..w[1]), lx.get(w[0]..w[1])) else {
-            return;
-        };
-        for (r, l) in rows.iter().zip(vals) {
-            if let Some(p) = xx.get_mut(2 * *r..2 * *r + 2) {
-                p[0] -= *l * a;
-                p[1] -= *l * b;
+        let mut q = j;
+        while q < e {
+            let b = (e - q).min(BLOCK);
+            let done = match b {
+                8 => forward_block_pair::<F, 8>(pat, colptr, lx, xx, q),
+                7 => forward_block_pair::<F, 7>(pat, colptr, lx, xx, q),
+                6 => forward_block_pair::<F, 6>(pat, colptr, lx, xx, q),
+                5 => forward_block_pair::<F, 5>(pat, colptr, lx, xx, q),
+                4 => forward_block_pair::<F, 4>(pat, colptr, lx, xx, q),
+                3 => forward_block_pair::<F, 3>(pat, colptr, lx, xx, q),
+                2 => forward_block_pair::<F, 2>(pat, colptr, lx, xx, q),
+                _ => forward_block_pair::<F, 1>(pat, colptr, lx, xx, q),
+            };
+            if done.is_none() {
+                return;
             }
+            q += b;
         }
+        j = e;
     }
     for (j, w) in colptr.windows(2).enumerate().rev() {
         let (Some(rows), Some(vals)) = (pat.l_rowval.get(w[0]..w[1]), lx.get(w[0]..w[1])) else {
@@ -360,6 +370,95 @@ pub(crate) fn solve_pair_in_place<F: Float>(
             p[1] = b;
         }
     }
+}
+
+/// Forward substitution with column `j` of `L` for two interleaved
+/// right-hand sides, skipped when both entries of `x_j` are zero.
+#[inline(always)]
+fn forward_column_pair<F: Float>(
+    pat: &KktPattern<'_>,
+    colptr: &[usize],
+    lx: &[F],
+    xx: &mut [F],
+    j: usize,
+) {
+    let (a, b) = match xx.get(2 * j..2 * j + 2) {
+        Some(p) => (p[0], p[1]),
+        None => return,
+    };
+    if a == F::ZERO && b == F::ZERO {
+        return;
+    }
+    let (Some(&c0), Some(&c1)) = (colptr.get(j), colptr.get(j + 1)) else {
+        return;
+    };
+    let (Some(rows), Some(vals)) = (pat.l_rowval.get(c0..c1), lx.get(c0..c1)) else {
+        return;
+    };
+    for (r, l) in rows.iter().zip(vals) {
+        if let Some(p) = xx.get_mut(2 * *r..2 * *r + 2) {
+            p[0] -= *l * a;
+            p[1] -= *l * b;
+        }
+    }
+}
+
+/// Forward substitution with the supernode columns `j..j + B` (all of one
+/// supernode) for two interleaved right-hand sides: their own unit
+/// triangle, then the rows of the block's last column, which every column
+/// of the block holds after its part of the triangle. Each entry receives
+/// the columns in order, as from [`forward_column_pair`]; a block whose
+/// entries of `xx` are all zero is skipped.
+#[inline(always)]
+fn forward_block_pair<F: Float, const B: usize>(
+    pat: &KktPattern<'_>,
+    colptr: &[usize],
+    lx: &[F],
+    xx: &mut [F],
+    j: usize,
+) -> Option<()> {
+    let cp = colptr.get(j..=j + B)?;
+    let mut v = [[F::ZERO; 2]; B];
+    {
+        let xs = xx.get_mut(2 * j..2 * (j + B))?;
+        for a in 0..B {
+            let c = *cp.get(a)?;
+            let own = lx.get(c..c + (B - 1 - a))?;
+            let (head, tail) = xs.split_at_mut_checked(2 * a + 2)?;
+            let va = [*head.get(2 * a)?, *head.get(2 * a + 1)?];
+            if va != [F::ZERO; 2] {
+                for (t, l) in tail.chunks_exact_mut(2).zip(own) {
+                    t[0] -= *l * va[0];
+                    t[1] -= *l * va[1];
+                }
+            }
+            *v.get_mut(a)? = va;
+        }
+    }
+    if v.iter().all(|va| *va == [F::ZERO; 2]) {
+        return Some(());
+    }
+    let c_last = *cp.get(B - 1)?;
+    let n = cp.get(B)?.checked_sub(c_last)?;
+    let rows = pat.l_rowval.get(c_last..c_last + n)?;
+    let mut seg: [&[F]; B] = [&[]; B];
+    for (a, s) in seg.iter_mut().enumerate() {
+        let start = cp.get(a)? + (B - 1 - a);
+        *s = lx.get(start..start + n)?;
+    }
+    for (i, &r) in rows.iter().enumerate() {
+        if let Some(p) = xx.get_mut(2 * r..2 * r + 2) {
+            let (mut t0, mut t1) = (p[0], p[1]);
+            for (s, va) in seg.iter().zip(&v) {
+                let l = s.get(i).copied().unwrap_or(F::ZERO);
+                t0 -= l * va[0];
+                t1 -= l * va[1];
+            }
+            p[0] = t0;
+            p[1] = t1;
+        }
+    }
+    Some(())
 }
 
 #[cfg(test)]
@@ -568,5 +667,75 @@ mod tests {
             widest >= 8 && shared >= 20,
             "coverage: widest {widest}, shared {shared}"
         );
+    }
+
+    /// A random symmetric pattern of `4 + case % 23` rows and values of a
+    /// diagonally dominant matrix on it.
+    fn random_case(case: usize, state: &mut u64) -> (Symbolic, Vec<f64>) {
+        let nk = 4 + case % 23;
+        let density = [0.08, 0.15, 0.3, 0.6, 1.0][case % 5];
+        let mut entries = Vec::new();
+        for c in 0..nk {
+            for r in 0..c {
+                if lcg(state) < density {
+                    entries.push((r, c));
+                }
+            }
+        }
+        let d = Symbolic::new(nk, &entries);
+        let mut kval = Vec::new();
+        for k in 0..nk {
+            for &r in &d.kkt_rowval[d.kkt_colptr[k]..d.kkt_colptr[k + 1]] {
+                kval.push(if r == k {
+                    nk as f64 + lcg(state)
+                } else {
+                    2.0 * lcg(state) - 1.0
+                });
+            }
+        }
+        (d, kval)
+    }
+
+    #[test]
+    fn supernodal_pair_solve_matches_the_column_sweeps() {
+        let mut state = 11u64;
+        let mut blocked = 0;
+        for case in 0..60 {
+            let (d, kval) = random_case(case, &mut state);
+            let nk = d.nk;
+            let mut snode = vec![0; nk];
+            fundamental_supernodes(&d.l_colptr, &d.l_rowval, &mut snode);
+            blocked += (0..nk).filter(|&j| snode[j] > j + 1).count();
+            let (lx, dd) = factor_with(&d, &snode, &kval);
+            let dinv: Vec<f64> = dd.iter().map(|v| 1.0 / v).collect();
+            // right-hand sides with zero entries and a zero stretch
+            let mut rhs = vec![0.0; 2 * nk];
+            for (i, v) in rhs.iter_mut().enumerate() {
+                let zero = i % 5 == 1 || (case % 3 == 0 && i / 2 >= nk / 3 && i / 2 < nk / 2);
+                if !zero {
+                    *v = 2.0 * lcg(&mut state) - 1.0;
+                }
+            }
+            let mut by_blocks = rhs.clone();
+            solve_pair_in_place(&d.pattern(&snode), &lx, &dinv, &mut by_blocks);
+            let mut by_columns = rhs.clone();
+            solve_pair_in_place(&d.pattern(&[]), &lx, &dinv, &mut by_columns);
+            for (col, (a, b)) in by_blocks.iter().zip(&by_columns).enumerate() {
+                // equal values, equal bits unless zero (a zero's sign may differ)
+                assert!(
+                    a == b && (*a == 0.0 || a.to_bits() == b.to_bits()),
+                    "case {case}, entry {col}: {a:e} vs {b:e}"
+                );
+            }
+            // each right-hand side alone, by the single solve
+            for side in 0..2 {
+                let mut x: Vec<f64> = rhs.iter().skip(side).step_by(2).copied().collect();
+                solve_in_place(&d.pattern(&snode), &lx, &dinv, &mut x);
+                for (i, v) in x.iter().enumerate() {
+                    assert_eq!(*v, by_columns[2 * i + side], "case {case}, side {side}");
+                }
+            }
+        }
+        assert!(blocked >= 100, "coverage: {blocked} supernode columns");
     }
 }
