@@ -44,45 +44,40 @@ pub(crate) fn factor<F: Float>(
     for v in y.iter_mut() {
         *v = F::ZERO;
     }
-    for k in 0..nk {
-        let c0 = *pat.kkt_colptr.get(k)?;
-        let c1 = *pat.kkt_colptr.get(k + 1)?;
+    let kkt_cols = pat.kkt_colptr.get(..=nk)?.windows(2);
+    let l_rows = pat.lrow_ptr.get(..=nk)?.windows(2);
+    let d = d.get_mut(..nk)?;
+    for (k, ((kw, lw), dk_out)) in kkt_cols.zip(l_rows).zip(d.iter_mut()).enumerate() {
         // the column ends with its diagonal (checked with the pattern)
-        let last = c1.checked_sub(1)?;
+        let last = kw[1].checked_sub(1)?;
         let mut dk = *kval.get(last)?;
-        for (r, v) in pat
-            .kkt_rowval
-            .get(c0..last)?
-            .iter()
-            .zip(kval.get(c0..last)?)
-        {
+        let rows = pat.kkt_rowval.get(kw[0]..last)?;
+        for (r, v) in rows.iter().zip(kval.get(kw[0]..last)?) {
             if let Some(yr) = y.get_mut(*r) {
                 *yr = *v;
             }
         }
-        let r0 = *pat.lrow_ptr.get(k)?;
-        let r1 = *pat.lrow_ptr.get(k + 1)?;
-        let cols = pat.lrow_col.get(r0..r1)?;
-        let poss = pat.lrow_pos.get(r0..r1)?;
+        let cols = pat.lrow_col.get(lw[0]..lw[1])?;
+        let poss = pat.lrow_pos.get(lw[0]..lw[1])?;
+        // the pivots before k, and k's own
+        let (dinv_done, dinv_k) = dinv.split_at_mut_checked(k)?;
+        let dinv = &*dinv_done;
         if pat.l_snode.is_empty() {
             for (&j, &pos) in cols.iter().zip(poss) {
                 dk -= eliminate_column(pat, j, pos, lx, dinv, y)?;
             }
         } else {
-            let mut skip = 0usize;
-            for (t, (&j, &pos)) in cols.iter().zip(poss).enumerate() {
-                if skip > 0 {
-                    skip -= 1;
-                    continue;
-                }
+            let mut t = 0;
+            while let (Some(&j), Some(&pos)) = (cols.get(t), poss.get(t)) {
                 // row k holds every column of j's supernode up to itself
                 let end = pat.l_snode.get(j).map_or(0, |&e| e.min(k));
                 if end > j + 1 {
                     let run = poss.get(t..t + (end - j))?;
                     eliminate_supernode(pat, j, run, lx, dinv, y, &mut dk)?;
-                    skip = end - j - 1;
+                    t += end - j;
                 } else {
                     dk -= eliminate_column(pat, j, pos, lx, dinv, y)?;
+                    t += 1;
                 }
             }
         }
@@ -94,8 +89,8 @@ pub(crate) fn factor<F: Float>(
             dk = if pos { delta } else { -delta };
             regularized += 1;
         }
-        *d.get_mut(k)? = dk;
-        *dinv.get_mut(k)? = F::ONE / dk;
+        *dk_out = dk;
+        *dinv_k.first_mut()? = F::ONE / dk;
     }
     Some(FactorStats { regularized })
 }
@@ -126,14 +121,15 @@ fn eliminate_column<F: Float>(
 }
 
 /// Applies the run of supernode columns `j..j + run.len()` to the row being
-/// factored, `run` holding the slots of `L(k, j..)`: the unit lower
-/// triangle on the run's own entries of `y`, then the rows the run's columns
-/// share above `k` (those of its last column stored before
-/// `L(k, j + w - 1)`), in blocks of four columns. Subtracts the run's
-/// contributions from the pivot `dk`.
+/// factored, `run` holding the slots of `L(k, j..)`, in blocks of up to
+/// [`BLOCK`] columns: the block's own unit lower triangle on its entries of
+/// `y`, then every row its columns hold above `k` (the rest of the run's
+/// triangle and the rows the supernode shares below it). Stores the block's
+/// entries of row `k` and subtracts their contributions from the pivot `dk`.
 ///
-/// Column `j + q` of a supernode stores rows `j + q + 1 .. j + w` first
-/// (its part of the triangle), then the shared rows.
+/// Column `c` of a supernode ending at `e` stores rows `c + 1 .. e` first,
+/// then the shared rows, so the rows a block's columns hold above `k`, past
+/// the block, are those its last column stores before `L(k, c)`.
 #[inline(never)]
 fn eliminate_supernode<F: Float>(
     pat: &KktPattern<'_>,
@@ -146,112 +142,146 @@ fn eliminate_supernode<F: Float>(
 ) -> Option<()> {
     let w = run.len();
     let cp = pat.l_colptr.get(j..j + w)?;
-    let c_last = *cp.last()?;
-    let p_last = *run.last()?;
-    let m = p_last.checked_sub(c_last)?;
-    let rows = pat.l_rowval.get(c_last..p_last)?;
     let mut q = 0;
     while q < w {
         let b = (w - q).min(BLOCK);
-        let mut v = [F::ZERO; BLOCK];
-        let mut tri: [&[F]; BLOCK] = [&[]; BLOCK];
-        let mut shared: [&[F]; BLOCK] = [&[]; BLOCK];
-        let ys = y.get_mut(j + q..j + w)?;
-        // the block's own small triangle, then its columns' two segments
-        for a in 0..b {
-            let c = *cp.get(q + a)?;
-            let own = lx.get(c..c + (b - 1 - a))?;
-            let va = *ys.get(a)?;
-            for (t, l) in ys.get_mut(a + 1..b)?.iter_mut().zip(own) {
-                *t -= *l * va;
-            }
-            *v.get_mut(a)? = va;
-            let start = c + (b - 1 - a);
-            let (below, rest) = lx.get(start..)?.split_at_checked(w - q - b)?;
-            *tri.get_mut(a)? = below;
-            *shared.get_mut(a)? = rest.get(..m)?;
-        }
-        // the triangle rows below the block, then the shared rows
-        let ys = ys.get_mut(b..)?;
         match b {
-            4 => {
-                let it = ys
-                    .iter_mut()
-                    .zip(tri[0])
-                    .zip(tri[1])
-                    .zip(tri[2])
-                    .zip(tri[3]);
-                for ((((t, &l0), &l1), &l2), &l3) in it {
-                    *t = *t - l0 * v[0] - l1 * v[1] - l2 * v[2] - l3 * v[3];
-                }
-                let it = rows.iter().zip(shared[0]).zip(shared[1]).zip(shared[2]);
-                for ((((&r, &l0), &l1), &l2), &l3) in it.zip(shared[3]) {
-                    if let Some(t) = y.get_mut(r) {
-                        *t = *t - l0 * v[0] - l1 * v[1] - l2 * v[2] - l3 * v[3];
-                    }
-                }
-            }
-            3 => {
-                let it = ys.iter_mut().zip(tri[0]).zip(tri[1]).zip(tri[2]);
-                for (((t, &l0), &l1), &l2) in it {
-                    *t = *t - l0 * v[0] - l1 * v[1] - l2 * v[2];
-                }
-                let it = rows.iter().zip(shared[0]).zip(shared[1]).zip(shared[2]);
-                for (((&r, &l0), &l1), &l2) in it {
-                    if let Some(t) = y.get_mut(r) {
-                        *t = *t - l0 * v[0] - l1 * v[1] - l2 * v[2];
-                    }
-                }
-            }
-            2 => {
-                for ((t, &l0), &l1) in ys.iter_mut().zip(tri[0]).zip(tri[1]) {
-                    *t = *t - l0 * v[0] - l1 * v[1];
-                }
-                for ((&r, &l0), &l1) in rows.iter().zip(shared[0]).zip(shared[1]) {
-                    if let Some(t) = y.get_mut(r) {
-                        *t = *t - l0 * v[0] - l1 * v[1];
-                    }
-                }
-            }
-            _ => {
-                for (t, &l0) in ys.iter_mut().zip(tri[0]) {
-                    *t -= l0 * v[0];
-                }
-                for (&r, &l0) in rows.iter().zip(shared[0]) {
-                    if let Some(t) = y.get_mut(r) {
-                        *t -= l0 * v[0];
-                    }
-                }
-            }
+            8 => eliminate_block::<F, 8>(pat, j + q, cp.get(q..)?, run.get(q..)?, lx, dinv, y, dk)?,
+            7 => eliminate_block::<F, 7>(pat, j + q, cp.get(q..)?, run.get(q..)?, lx, dinv, y, dk)?,
+            6 => eliminate_block::<F, 6>(pat, j + q, cp.get(q..)?, run.get(q..)?, lx, dinv, y, dk)?,
+            5 => eliminate_block::<F, 5>(pat, j + q, cp.get(q..)?, run.get(q..)?, lx, dinv, y, dk)?,
+            4 => eliminate_block::<F, 4>(pat, j + q, cp.get(q..)?, run.get(q..)?, lx, dinv, y, dk)?,
+            3 => eliminate_block::<F, 3>(pat, j + q, cp.get(q..)?, run.get(q..)?, lx, dinv, y, dk)?,
+            2 => eliminate_block::<F, 2>(pat, j + q, cp.get(q..)?, run.get(q..)?, lx, dinv, y, dk)?,
+            _ => eliminate_block::<F, 1>(pat, j + q, cp.get(q..)?, run.get(q..)?, lx, dinv, y, dk)?,
         }
         q += b;
     }
-    for (q, &pos) in run.iter().enumerate() {
-        let yi = core::mem::replace(y.get_mut(j + q)?, F::ZERO);
-        let lki = yi * *dinv.get(j + q)?;
+    Some(())
+}
+
+/// One block of [`eliminate_supernode`]: columns `j..j + B`, their column
+/// pointers `cp` and row-`k` slots `run` (both starting at column `j`).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn eliminate_block<F: Float, const B: usize>(
+    pat: &KktPattern<'_>,
+    j: usize,
+    cp: &[usize],
+    run: &[usize],
+    lx: &mut [F],
+    dinv: &[F],
+    y: &mut [F],
+    dk: &mut F,
+) -> Option<()> {
+    let mut v = [F::ZERO; B];
+    {
+        // the block's own triangle: row j + t of column j + a sits at
+        // cp[a] + (t - a - 1)
+        let ys = y.get_mut(j..j + B)?;
+        for a in 0..B {
+            let c = *cp.get(a)?;
+            let own = lx.get(c..c + (B - 1 - a))?;
+            let va = *ys.get(a)?;
+            for (t, l) in ys.get_mut(a + 1..)?.iter_mut().zip(own) {
+                *t -= *l * va;
+            }
+            *v.get_mut(a)? = va;
+        }
+    }
+    let c_last = *cp.get(B - 1)?;
+    let p_last = *run.get(B - 1)?;
+    let n = p_last.checked_sub(c_last)?;
+    let rows = pat.l_rowval.get(c_last..p_last)?;
+    let mut seg: [&[F]; B] = [&[]; B];
+    for (a, s) in seg.iter_mut().enumerate() {
+        let start = cp.get(a)? + (B - 1 - a);
+        *s = lx.get(start..start + n)?;
+    }
+    for (i, &r) in rows.iter().enumerate() {
+        if let Some(t) = y.get_mut(r) {
+            let mut acc = *t;
+            for (s, &va) in seg.iter().zip(&v) {
+                acc -= s.get(i).copied().unwrap_or(F::ZERO) * va;
+            }
+            *t = acc;
+        }
+    }
+    let ys = y.get_mut(j..j + B)?;
+    let dv = dinv.get(j..j + B)?;
+    for (((t, &va), &di), &pos) in ys.iter_mut().zip(&v).zip(dv).zip(run) {
+        *t = F::ZERO;
+        let lki = va * di;
         *lx.get_mut(pos)? = lki;
-        *dk -= lki * yi;
+        *dk -= lki * va;
     }
     Some(())
 }
 
 /// Columns per block of the supernodal kernel.
-const BLOCK: usize = 4;
+const BLOCK: usize = 8;
+
+/// Column `j` of `L` as (row indices, values), consuming the columns from
+/// the front of `rows`/`vals`; the pattern's column pointers start at zero
+/// and are monotone ([`KktPattern::check`]), so columns are contiguous.
+#[inline(always)]
+fn next_column<'a, F>(
+    rows: &mut &'a [usize],
+    vals: &mut &'a [F],
+    len: usize,
+) -> Option<(&'a [usize], &'a [F])> {
+    let (r, rr) = rows.split_at_checked(len)?;
+    let (v, vr) = vals.split_at_checked(len)?;
+    *rows = rr;
+    *vals = vr;
+    Some((r, v))
+}
+
+/// As [`next_column`], consuming the columns from the back.
+#[inline(always)]
+fn prev_column<'a, F>(
+    rows: &mut &'a [usize],
+    vals: &mut &'a [F],
+    len: usize,
+) -> Option<(&'a [usize], &'a [F])> {
+    let (rr, r) = rows.split_at_checked(rows.len().checked_sub(len)?)?;
+    let (vr, v) = vals.split_at_checked(vals.len().checked_sub(len)?)?;
+    *rows = rr;
+    *vals = vr;
+    Some((r, v))
+}
+
+/// The factor's column pointers, row indices and values, of one length each.
+fn factor_slices<'a, F>(
+    pat: &KktPattern<'a>,
+    lx: &'a [F],
+) -> Option<(&'a [usize], &'a [usize], &'a [F])> {
+    let nk = pat.dims.kkt_dim();
+    let colptr = pat.l_colptr.get(..=nk)?;
+    let nnz = *colptr.last()?;
+    (colptr.first() == Some(&0)).then_some(())?;
+    Some((colptr, pat.l_rowval.get(..nnz)?, lx.get(..nnz)?))
+}
 
 /// Solves `L D L' x = b` in place (permuted ordering).
 pub(crate) fn solve_in_place<F: Float>(pat: &KktPattern<'_>, lx: &[F], dinv: &[F], x: &mut [F]) {
     let nk = pat.dims.kkt_dim();
-    let (Some(colptr), Some(x)) = (pat.l_colptr.get(..=nk), x.get_mut(..nk)) else {
+    let (Some((colptr, rowval, lxs)), Some(x), Some(dinv)) =
+        (factor_slices(pat, lx), x.get_mut(..nk), dinv.get(..nk))
+    else {
         return;
     };
+    let (mut rows_left, mut vals_left) = (rowval, lxs);
     for (j, w) in colptr.windows(2).enumerate() {
+        let Some((rows, vals)) =
+            next_column(&mut rows_left, &mut vals_left, w[1].wrapping_sub(w[0]))
+        else {
+            return;
+        };
         let xj = x.get(j).copied().unwrap_or(F::ZERO);
         if xj == F::ZERO {
             continue;
         }
-        let (Some(rows), Some(vals)) = (pat.l_rowval.get(w[0]..w[1]), lx.get(w[0]..w[1])) else {
-            return;
-        };
         for (r, l) in rows.iter().zip(vals) {
             if let Some(xr) = x.get_mut(*r) {
                 *xr -= *l * xj;
@@ -259,12 +289,14 @@ pub(crate) fn solve_in_place<F: Float>(pat: &KktPattern<'_>, lx: &[F], dinv: &[F
         }
     }
     // diagonal and backward substitution in one sweep
-    for (j, w) in colptr.windows(2).enumerate().rev() {
-        let (Some(rows), Some(vals)) = (pat.l_rowval.get(w[0]..w[1]), lx.get(w[0]..w[1])) else {
+    let (mut rows_left, mut vals_left) = (rowval, lxs);
+    for (j, (w, &dj)) in colptr.windows(2).zip(dinv).enumerate().rev() {
+        let Some((rows, vals)) =
+            prev_column(&mut rows_left, &mut vals_left, w[1].wrapping_sub(w[0]))
+        else {
             return;
         };
-        let mut acc =
-            x.get(j).copied().unwrap_or(F::ZERO) * dinv.get(j).copied().unwrap_or(F::ZERO);
+        let mut acc = x.get(j).copied().unwrap_or(F::ZERO) * dj;
         for (r, l) in rows.iter().zip(vals) {
             acc -= *l * x.get(*r).copied().unwrap_or(F::ZERO);
         }
@@ -290,23 +322,33 @@ pub(crate) fn solve_pair_in_place<F: Float>(
     let Some(colptr) = pat.l_colptr.get(..=nk) else {
         return;
     };
-    for (j, w) in colptr.windows(2).enumerate() {
-        let (a, b) = match xx.get(2 * j..2 * j + 2) {
-            Some(p) => (p[0], p[1]),
-            None => return,
-        };
-        if a == F::ZERO && b == F::ZERO {
+    let mut j = 0;
+    while j < nk {
+        let e = pat.l_snode.get(j).map_or(j + 1, |&e| e.clamp(j + 1, nk));
+        if e == j + 1 {
+            forward_column_pair(pat, colptr, lx, xx, j);
+            j = e;
             continue;
         }
-        let (Some(rows), Some(vals)) = (pat.l_rowval.get(w[0]..w[1]), lx.get(w[0]..w[1])) else {
-            return;
-        };
-        for (r, l) in rows.iter().zip(vals) {
-            if let Some(p) = xx.get_mut(2 * *r..2 * *r + 2) {
-                p[0] -= *l * a;
-                p[1] -= *l * b;
+        let mut q = j;
+        while q < e {
+            let b = (e - q).min(BLOCK);
+            let done = match b {
+                8 => forward_block_pair::<F, 8>(pat, colptr, lx, xx, q),
+                7 => forward_block_pair::<F, 7>(pat, colptr, lx, xx, q),
+                6 => forward_block_pair::<F, 6>(pat, colptr, lx, xx, q),
+                5 => forward_block_pair::<F, 5>(pat, colptr, lx, xx, q),
+                4 => forward_block_pair::<F, 4>(pat, colptr, lx, xx, q),
+                3 => forward_block_pair::<F, 3>(pat, colptr, lx, xx, q),
+                2 => forward_block_pair::<F, 2>(pat, colptr, lx, xx, q),
+                _ => forward_block_pair::<F, 1>(pat, colptr, lx, xx, q),
+            };
+            if done.is_none() {
+                return;
             }
+            q += b;
         }
+        j = e;
     }
     for (j, w) in colptr.windows(2).enumerate().rev() {
         let (Some(rows), Some(vals)) = (pat.l_rowval.get(w[0]..w[1]), lx.get(w[0]..w[1])) else {
@@ -328,6 +370,95 @@ pub(crate) fn solve_pair_in_place<F: Float>(
             p[1] = b;
         }
     }
+}
+
+/// Forward substitution with column `j` of `L` for two interleaved
+/// right-hand sides, skipped when both entries of `x_j` are zero.
+#[inline(always)]
+fn forward_column_pair<F: Float>(
+    pat: &KktPattern<'_>,
+    colptr: &[usize],
+    lx: &[F],
+    xx: &mut [F],
+    j: usize,
+) {
+    let (a, b) = match xx.get(2 * j..2 * j + 2) {
+        Some(p) => (p[0], p[1]),
+        None => return,
+    };
+    if a == F::ZERO && b == F::ZERO {
+        return;
+    }
+    let (Some(&c0), Some(&c1)) = (colptr.get(j), colptr.get(j + 1)) else {
+        return;
+    };
+    let (Some(rows), Some(vals)) = (pat.l_rowval.get(c0..c1), lx.get(c0..c1)) else {
+        return;
+    };
+    for (r, l) in rows.iter().zip(vals) {
+        if let Some(p) = xx.get_mut(2 * *r..2 * *r + 2) {
+            p[0] -= *l * a;
+            p[1] -= *l * b;
+        }
+    }
+}
+
+/// Forward substitution with the supernode columns `j..j + B` (all of one
+/// supernode) for two interleaved right-hand sides: their own unit
+/// triangle, then the rows of the block's last column, which every column
+/// of the block holds after its part of the triangle. Each entry receives
+/// the columns in order, as from [`forward_column_pair`]; a block whose
+/// entries of `xx` are all zero is skipped.
+#[inline(always)]
+fn forward_block_pair<F: Float, const B: usize>(
+    pat: &KktPattern<'_>,
+    colptr: &[usize],
+    lx: &[F],
+    xx: &mut [F],
+    j: usize,
+) -> Option<()> {
+    let cp = colptr.get(j..=j + B)?;
+    let mut v = [[F::ZERO; 2]; B];
+    {
+        let xs = xx.get_mut(2 * j..2 * (j + B))?;
+        for a in 0..B {
+            let c = *cp.get(a)?;
+            let own = lx.get(c..c + (B - 1 - a))?;
+            let (head, tail) = xs.split_at_mut_checked(2 * a + 2)?;
+            let va = [*head.get(2 * a)?, *head.get(2 * a + 1)?];
+            if va != [F::ZERO; 2] {
+                for (t, l) in tail.chunks_exact_mut(2).zip(own) {
+                    t[0] -= *l * va[0];
+                    t[1] -= *l * va[1];
+                }
+            }
+            *v.get_mut(a)? = va;
+        }
+    }
+    if v.iter().all(|va| *va == [F::ZERO; 2]) {
+        return Some(());
+    }
+    let c_last = *cp.get(B - 1)?;
+    let n = cp.get(B)?.checked_sub(c_last)?;
+    let rows = pat.l_rowval.get(c_last..c_last + n)?;
+    let mut seg: [&[F]; B] = [&[]; B];
+    for (a, s) in seg.iter_mut().enumerate() {
+        let start = cp.get(a)? + (B - 1 - a);
+        *s = lx.get(start..start + n)?;
+    }
+    for (i, &r) in rows.iter().enumerate() {
+        if let Some(p) = xx.get_mut(2 * r..2 * r + 2) {
+            let (mut t0, mut t1) = (p[0], p[1]);
+            for (s, va) in seg.iter().zip(&v) {
+                let l = s.get(i).copied().unwrap_or(F::ZERO);
+                t0 -= l * va[0];
+                t1 -= l * va[1];
+            }
+            p[0] = t0;
+            p[1] = t1;
+        }
+    }
+    Some(())
 }
 
 #[cfg(test)]
@@ -536,5 +667,75 @@ mod tests {
             widest >= 8 && shared >= 20,
             "coverage: widest {widest}, shared {shared}"
         );
+    }
+
+    /// A random symmetric pattern of `4 + case % 23` rows and values of a
+    /// diagonally dominant matrix on it.
+    fn random_case(case: usize, state: &mut u64) -> (Symbolic, Vec<f64>) {
+        let nk = 4 + case % 23;
+        let density = [0.08, 0.15, 0.3, 0.6, 1.0][case % 5];
+        let mut entries = Vec::new();
+        for c in 0..nk {
+            for r in 0..c {
+                if lcg(state) < density {
+                    entries.push((r, c));
+                }
+            }
+        }
+        let d = Symbolic::new(nk, &entries);
+        let mut kval = Vec::new();
+        for k in 0..nk {
+            for &r in &d.kkt_rowval[d.kkt_colptr[k]..d.kkt_colptr[k + 1]] {
+                kval.push(if r == k {
+                    nk as f64 + lcg(state)
+                } else {
+                    2.0 * lcg(state) - 1.0
+                });
+            }
+        }
+        (d, kval)
+    }
+
+    #[test]
+    fn supernodal_pair_solve_matches_the_column_sweeps() {
+        let mut state = 11u64;
+        let mut blocked = 0;
+        for case in 0..60 {
+            let (d, kval) = random_case(case, &mut state);
+            let nk = d.nk;
+            let mut snode = vec![0; nk];
+            fundamental_supernodes(&d.l_colptr, &d.l_rowval, &mut snode);
+            blocked += (0..nk).filter(|&j| snode[j] > j + 1).count();
+            let (lx, dd) = factor_with(&d, &snode, &kval);
+            let dinv: Vec<f64> = dd.iter().map(|v| 1.0 / v).collect();
+            // right-hand sides with zero entries and a zero stretch
+            let mut rhs = vec![0.0; 2 * nk];
+            for (i, v) in rhs.iter_mut().enumerate() {
+                let zero = i % 5 == 1 || (case % 3 == 0 && i / 2 >= nk / 3 && i / 2 < nk / 2);
+                if !zero {
+                    *v = 2.0 * lcg(&mut state) - 1.0;
+                }
+            }
+            let mut by_blocks = rhs.clone();
+            solve_pair_in_place(&d.pattern(&snode), &lx, &dinv, &mut by_blocks);
+            let mut by_columns = rhs.clone();
+            solve_pair_in_place(&d.pattern(&[]), &lx, &dinv, &mut by_columns);
+            for (col, (a, b)) in by_blocks.iter().zip(&by_columns).enumerate() {
+                // equal values, equal bits unless zero (a zero's sign may differ)
+                assert!(
+                    a == b && (*a == 0.0 || a.to_bits() == b.to_bits()),
+                    "case {case}, entry {col}: {a:e} vs {b:e}"
+                );
+            }
+            // each right-hand side alone, by the single solve
+            for side in 0..2 {
+                let mut x: Vec<f64> = rhs.iter().skip(side).step_by(2).copied().collect();
+                solve_in_place(&d.pattern(&snode), &lx, &dinv, &mut x);
+                for (i, v) in x.iter().enumerate() {
+                    assert_eq!(*v, by_columns[2 * i + side], "case {case}, side {side}");
+                }
+            }
+        }
+        assert!(blocked >= 100, "coverage: {blocked} supernode columns");
     }
 }
