@@ -447,12 +447,12 @@ pub fn factor_multiply_adds(l_colptr: &[usize]) -> usize {
 
 /// Smallest factorization (multiply-adds) that walks its supernodes as
 /// blocks. Below it the per-entry lookups and the short blocks cost as much
-/// as they save or more; measured in instructions per solve: `three_link_arm`
-/// (21 k multiply-adds) 3.4% and `obstacle_avoidance` (26 k) 0.7% slower
-/// blocked, `target_tracking` (88 k) and the race (161 k) within 0.1%,
-/// `los_racing` (499 k) 5.9% faster (on top of the conic solver's
-/// regularization retries; before them the race was 1.5% and
-/// `target_tracking` 1.1% faster blocked).
+/// as they save or more; measured in instructions per solve with blocks of
+/// four columns: `three_link_arm` (21 k multiply-adds) 3.4% and
+/// `obstacle_avoidance` (26 k) 0.7% slower blocked, `target_tracking`
+/// (88 k) and the race (161 k) within 0.1%, `los_racing` (499 k) 5.9%
+/// faster (on top of the conic solver's regularization retries; before
+/// them the race was 1.5% and `target_tracking` 1.1% faster blocked).
 pub const MIN_BLOCKED_MULTIPLY_ADDS: usize = 50_000;
 
 /// Whether a factor with these column pointers is worth walking by
