@@ -512,41 +512,29 @@ pub fn subproblem_with_cost(
         }
     };
     solver.solve();
-    if !solved(solver.solution.status)
-        && let Ok(mut retry) = DefaultSolver::new(
-            &data.p,
-            &data.q,
-            &data.a,
-            &data.b,
-            &data.cones,
-            clarabel_fallback(),
-        )
-    {
+    // a retry with other settings replaces the answer when it solves
+    let retry = |settings: DefaultSettings<f64>| {
+        let mut r =
+            DefaultSolver::new(&data.p, &data.q, &data.a, &data.b, &data.cones, settings).ok()?;
+        r.solve();
+        solved(r.solution.status).then_some(r)
+    };
+    if !solved(solver.solution.status) {
         // the tight tolerances can stall where the default ones do not
-        retry.solve();
-        if solved(retry.solution.status) {
-            solver = retry;
+        if let Some(r) = retry(clarabel_fallback()) {
+            solver = r;
         }
     }
     if matches!(
         solver.solution.status,
         SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible
     ) && !certifies_infeasibility(&data, &solver.solution.z)
-        && let Ok(mut retry) = DefaultSolver::new(
-            &data.p,
-            &data.q,
-            &data.a,
-            &data.b,
-            &data.cones,
-            clarabel_unequilibrated(),
-        )
     {
         // Clarabel tests its certificate on the equilibrated data; on data
         // spanning many orders of magnitude (a reference far outside the
         // bounds) that test can pass for a feasible subproblem
-        retry.solve();
-        if solved(retry.solution.status) {
-            solver = retry;
+        if let Some(r) = retry(clarabel_unequilibrated()) {
+            solver = r;
         }
     }
     let solve_time = t0.elapsed();
