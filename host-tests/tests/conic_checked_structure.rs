@@ -164,6 +164,12 @@ fn a_structure_that_was_not_checked_is_checked_in_full() {
         "a malformed structure must not be certified"
     );
 
+    // the checked slices under another matrix size: checked in full, rejected
+    let mut wider = problem(&p, &v);
+    wider.g.ncols += 1;
+    let r = run(&pat, Some(&checked), &wider);
+    assert_eq!(r.info.status, Status::InvalidInput);
+
     // a non-finite value is still caught on the checked path
     let mut nan = Values::of(&p);
     nan.c[0] = f64::NAN;

@@ -7,10 +7,11 @@
 //! exactly those stored before the slot of `(k, j)`, because rows are sorted.
 //!
 //! Columns of one fundamental supernode (`KktPattern::l_snode`) share their
-//! rows below the supernode; the factorization walks them four columns at a
-//! time, so every shared row is loaded and stored once per block instead of
-//! once per column. Each entry still receives its updates one by one in
-//! column order, so the result is bit for bit that of the column kernel.
+//! rows below the supernode; the factorization and the forward sweep of the
+//! paired solve walk them in blocks of up to [`BLOCK`] columns, so every
+//! shared row is loaded and stored once per block instead of once per
+//! column. Each entry still receives its updates one by one in column
+//! order, so the results are those of the column kernels.
 
 use super::pattern::KktPattern;
 use crate::float::Float;

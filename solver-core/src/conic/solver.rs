@@ -348,7 +348,7 @@ fn factor_regularized<F: Float>(kkt: &mut Kkt<'_, '_, F>, st: &Settings<F>) -> O
 pub struct CheckedStructure<'p, 'a> {
     pattern: &'p KktPattern<'a>,
     shape: [*const [usize]; 6],
-    sizes: [usize; 6],
+    sizes: [usize; 9],
 }
 
 impl<'p, 'a> CheckedStructure<'p, 'a> {
@@ -367,11 +367,6 @@ impl<'p, 'a> CheckedStructure<'p, 'a> {
         })
     }
 
-    /// The checked pattern.
-    pub fn pattern(&self) -> &'p KktPattern<'a> {
-        self.pattern
-    }
-
     /// Whether `problem` borrows the structure slices that were checked and
     /// has the same dimensions.
     fn covers<F: Float>(&self, problem: &Problem<'_, F>) -> bool {
@@ -387,25 +382,30 @@ impl<'p, 'a> CheckedStructure<'p, 'a> {
     }
 }
 
-/// The structure slices (column pointers and row indices of `P`, `A`, `G`)
-/// and the matrix sizes of a problem.
-fn structure_of<F: Float>(pr: &Problem<'_, F>) -> ([*const [usize]; 6], [usize; 6]) {
-    let none: &[usize] = &[];
-    let (pc, pr_, pn) = match &pr.p_upper {
-        Some(p) => (p.colptr, p.rowval, p.nzval.len()),
-        None => (none, none, 0),
+/// The structure slices (column pointers and row indices) and the sizes
+/// (rows, columns, stored values) of `P` (empty when absent), `A` and `G`.
+fn structure_of<F: Float>(pr: &Problem<'_, F>) -> ([*const [usize]; 6], [usize; 9]) {
+    let none = CscRef {
+        nrows: 0,
+        ncols: 0,
+        colptr: &[],
+        rowval: &[],
+        nzval: &[],
     };
-    (
-        [pc, pr_, pr.a.colptr, pr.a.rowval, pr.g.colptr, pr.g.rowval],
-        [
-            pn,
-            pr.a.nrows,
-            pr.a.ncols,
-            pr.a.nzval.len(),
-            pr.g.nrows,
-            pr.g.nzval.len(),
-        ],
-    )
+    let (p, a, g) = (pr.p_upper.as_ref().unwrap_or(&none), &pr.a, &pr.g);
+    let shape: [*const [usize]; 6] = [p.colptr, p.rowval, a.colptr, a.rowval, g.colptr, g.rowval];
+    let sizes = [
+        p.nrows,
+        p.ncols,
+        p.nzval.len(),
+        a.nrows,
+        a.ncols,
+        a.nzval.len(),
+        g.nrows,
+        g.ncols,
+        g.nzval.len(),
+    ];
+    (shape, sizes)
 }
 
 impl<F: Float> SolutionMut<'_, F> {
