@@ -12,7 +12,7 @@
 use crate::problem::emit::{dynamics_parts, has_variational_product, jacobian};
 use crate::problem::lower::Model;
 use crate::problem::spec::{Class as SClass, FinalTime, Form as SForm, Norm, Place};
-use crate::socp::{Csc, KktAnalysis, SocpProblem, analyze, index_array};
+use crate::socp::{Csc, KktAnalysis, Ordering, SocpProblem, analyze_with, index_array};
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 use solver_core::scvx::{
@@ -347,7 +347,11 @@ impl ScvxStructure {
             g,
             h: vec![0.0; dims.m],
         };
-        let analysis = analyze(&socp).map_err(|e| e.to_string())?;
+        // every row kept: with the bound rows eliminated, three_link_arm
+        // from a guess 1e3 outside its bounds (a first subproblem with a
+        // step of 4e7) takes another path and stops at its iteration limit
+        // where the reference converges
+        let analysis = analyze_with(&socp, &Ordering::Amd).map_err(|e| e.to_string())?;
         Ok(ScvxStructure {
             layout,
             dims,

@@ -64,14 +64,15 @@ pub struct KktAnalysis {
     bound_nz: Vec<usize>,
 }
 
-/// Analyzes the KKT structure of `problem` with the AMD ordering.
+/// Analyzes the KKT structure of `problem` with the AMD ordering, the bound
+/// rows eliminated ([`AnalysisOptions::default`]).
 ///
 /// # Errors
 /// [`SocpError::Field`] when the problem structure is invalid (see
 /// [`SocpProblem::check_structure`]); [`SocpError::Ordering`] or
 /// [`SocpError::Pattern`] on an internal failure.
 pub fn analyze(problem: &SocpProblem) -> Result<KktAnalysis, SocpError> {
-    analyze_with(problem, &Ordering::Amd)
+    analyze_with_options(problem, &AnalysisOptions::default())
 }
 
 /// Row-wise index of a CSC matrix: for each row, the columns (ascending)
@@ -115,14 +116,14 @@ pub struct AnalysisOptions {
 }
 
 impl Default for AnalysisOptions {
-    /// AMD, every row kept: eliminating bound rows divides by their scaling
-    /// `h`, which loses accuracy as bounds become active (the MPC crate
-    /// solved to 1e-10 ends `AlmostSolved`, the rocket's SCvx subproblem in
-    /// `NumericalError`).
+    /// AMD, bound rows eliminated: each is folded into its variable's pivot
+    /// as the factorization of the full system would after pivoting on it
+    /// first, and the solves refine against the full system, so the
+    /// multipliers of active bounds keep their accuracy.
     fn default() -> Self {
         Self {
             ordering: Ordering::Amd,
-            eliminate_bounds: false,
+            eliminate_bounds: true,
         }
     }
 }

@@ -102,7 +102,14 @@ pub fn crate_readme(problem: &HostProblem, source: &str, single: bool) -> String
     let _ = writeln!(
         s,
         "| KKT dimension / nonzeros / factor nonzeros | {} / {} / {} |",
-        kkt, c.nnz_kkt, c.nnz_l
+        c.kkt_dim(),
+        c.nnz_kkt,
+        c.nnz_l
+    );
+    let _ = writeln!(
+        s,
+        "| bound rows eliminated from the KKT system | {} |",
+        c.nb
     );
     let _ = writeln!(
         s,

@@ -3,8 +3,8 @@
 
 use super::cones::{Cones, HessEntry};
 use super::ldl;
-use super::linalg::{copy, larger, norm_inf};
-use super::pattern::KktPattern;
+use super::linalg::{larger, norm_inf};
+use super::pattern::{KktPattern, NO_PARENT};
 use crate::float::Float;
 
 /// Borrowed storage of the KKT system.
@@ -18,18 +18,23 @@ pub(crate) struct Kkt<'p, 'w, F> {
     pub d: &'w mut [F],
     pub dinv: &'w mut [F],
     pub work: &'w mut [F],
-    /// Permuted right-hand side(s), `2 nk` (two interleaved for pair solves).
+    /// Right-hand side(s) in the extended permuted layout (see [`Bounds`]),
+    /// `2 (n + p + m)` (two interleaved for pair solves).
     pub bperm: &'w mut [F],
-    /// Permuted solution(s), `2 nk`.
+    /// Solution(s), extended permuted layout, `2 (n + p + m)`.
     pub xperm: &'w mut [F],
-    /// Refinement residual(s), `2 nk`.
+    /// Refinement residual(s), `2 (n + p + m)`.
     pub res: &'w mut [F],
-    /// Refinement candidate(s), `2 nk`.
+    /// Refinement candidate(s), `2 (n + p + m)`.
     pub corr: &'w mut [F],
     /// `G` value of each eliminated bound row (scaled data).
     pub bound_g: &'w mut [F],
-    /// Scaling `h = w^2` of each eliminated bound row.
+    /// Scaling `h = w^2` of each eliminated bound row (unregularized).
     pub bound_h: &'w mut [F],
+    /// `g / (h + eps)` of each eliminated bound row.
+    pub bound_q: &'w mut [F],
+    /// `1 / (h + eps)` of each eliminated bound row.
+    pub bound_r: &'w mut [F],
     /// Unregularized diagonal of `P`, by variable.
     pub pdiag: &'w mut [F],
     /// Static regularization in force.
@@ -118,30 +123,32 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
         }
     }
 
-    /// Writes the eliminated bound rows into the diagonal of their
-    /// variables: `P_jj + sum g^2 / h` (plus the static regularization in
-    /// the factored values).
+    /// Folds the eliminated bound rows into the factored diagonal of their
+    /// variables, `P_jj + eps + sum g^2 / (h + eps)`: the pivots a
+    /// factorization of the full system would reach after eliminating the
+    /// bound rows (regularized by `-eps`) first. `diag_true` keeps the full
+    /// system's `P_jj`, which refinement works against.
     fn apply_bounds(&mut self) {
         let eps = self.eps;
-        for &j in self.pat.bound_col {
+        let pat = self.pat;
+        for &j in pat.bound_col {
             let v = self.pdiag.get(j).copied().unwrap_or(F::ZERO);
-            self.set_diag(j, v, eps);
+            if let Some(k) = pat.diag_map.get(j).and_then(|&s| self.kval.get_mut(s)) {
+                *k = v + eps;
+            }
         }
-        for ((&j, g), h) in self
-            .pat
+        for ((((&j, &g), &h), q), r) in pat
             .bound_col
             .iter()
             .zip(self.bound_g.iter())
             .zip(self.bound_h.iter())
+            .zip(self.bound_q.iter_mut())
+            .zip(self.bound_r.iter_mut())
         {
-            let add = *g * *g / *h;
-            if let (Some(&slot), Some(&k)) = (self.pat.diag_map.get(j), self.pat.iperm.get(j)) {
-                if let Some(v) = self.kval.get_mut(slot) {
-                    *v += add;
-                }
-                if let Some(v) = self.diag_true.get_mut(k) {
-                    *v += add;
-                }
+            *r = F::ONE / (h + eps);
+            *q = g * *r;
+            if let Some(v) = pat.diag_map.get(j).and_then(|&s| self.kval.get_mut(s)) {
+                *v += g * *q;
             }
         }
     }
@@ -198,50 +205,6 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
         self.apply_bounds();
     }
 
-    /// Adds the eliminated rows' share to the permuted right-hand side:
-    /// `b_j += g r_i / h` for the bound row `i` on variable `j`
-    /// (`stride` 1, or 2 for interleaved pairs, `col` selecting one).
-    fn reduce_rhs(&mut self, rhs: &[F], stride: usize, col: usize) {
-        let base = self.pat.dims.n + self.pat.dims.p;
-        for (((&row, &j), g), h) in self
-            .pat
-            .bound_row
-            .iter()
-            .zip(self.pat.bound_col)
-            .zip(self.bound_g.iter())
-            .zip(self.bound_h.iter())
-        {
-            let r = rhs.get(base + row).copied().unwrap_or(F::ZERO);
-            if let Some(b) = self
-                .pat
-                .iperm
-                .get(j)
-                .and_then(|&k| self.bperm.get_mut(stride * k + col))
-            {
-                *b += *g * r / *h;
-            }
-        }
-    }
-
-    /// Recovers the eliminated multipliers, `z_i = (g x_j - r_i) / h`.
-    fn recover_bounds(&self, rhs: &[F], sol: &mut [F]) {
-        let base = self.pat.dims.n + self.pat.dims.p;
-        for (((&row, &j), g), h) in self
-            .pat
-            .bound_row
-            .iter()
-            .zip(self.pat.bound_col)
-            .zip(self.bound_g.iter())
-            .zip(self.bound_h.iter())
-        {
-            let r = rhs.get(base + row).copied().unwrap_or(F::ZERO);
-            let xj = sol.get(j).copied().unwrap_or(F::ZERO);
-            if let Some(z) = sol.get_mut(base + row) {
-                *z = (*g * xj - r) / *h;
-            }
-        }
-    }
-
     /// Sets the static regularization to `eps` on every diagonal entry
     /// (`+eps` on the primal rows, `-eps` on the others), keeping the
     /// unregularized values that refinement works against.
@@ -260,6 +223,7 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
                 *v = if i < n { *t + eps } else { *t - eps };
             }
         }
+        self.apply_bounds();
     }
 
     /// Factors; `None` on a non-finite pivot.
@@ -365,27 +329,39 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
         refine: &Refine<F>,
     ) {
         let pat = self.pat;
-        for ((b, x), &i) in self
-            .bperm
-            .chunks_exact_mut(2)
-            .zip(self.xperm.chunks_exact_mut(2))
-            .zip(pat.perm)
-        {
-            b[0] = rhs1.get(i).copied().unwrap_or(F::ZERO);
-            b[1] = rhs2.get(i).copied().unwrap_or(F::ZERO);
-            x[0] = b[0];
-            x[1] = b[1];
-        }
-        if !pat.bound_row.is_empty() {
-            self.reduce_rhs(rhs1, 2, 0);
-            self.reduce_rhs(rhs2, 2, 1);
-            copy(self.bperm, self.xperm);
-        }
-        ldl::solve_pair_in_place(pat, self.lx, self.dinv, self.xperm);
+        let nf = pat.dims.natural_dim();
+        let bounds = Bounds {
+            pat,
+            g: self.bound_g,
+            h: self.bound_h,
+            q: self.bound_q,
+            r: self.bound_r,
+        };
+        let (kval, diag_true, lx, dinv) = (&*self.kval, &*self.diag_true, &*self.lx, &*self.dinv);
+        let (Some(bperm), Some(xperm), Some(res), Some(corr)) = (
+            self.bperm.get_mut(..2 * nf),
+            self.xperm.get_mut(..2 * nf),
+            self.res.get_mut(..2 * nf),
+            self.corr.get_mut(..2 * nf),
+        ) else {
+            return;
+        };
+        bounds.gather::<2>(rhs1, bperm, xperm, 0);
+        bounds.gather::<2>(rhs2, bperm, xperm, 1);
+        let inverse = |v: &mut [F]| {
+            bounds.fold::<2>(v);
+            ldl::solve_pair_in_place(pat, lx, dinv, v);
+            bounds.recover::<2>(v);
+        };
+        let residual = |x: &[F], res: &mut [F]| {
+            Self::residual_pair(pat, kval, diag_true, x, bperm, res);
+            bounds.residual::<2>(x, bperm, res);
+        };
+        inverse(xperm);
         // the accepted solutions and the candidates trade buffers when both
         // candidates are taken
-        let mut xcur = &mut *self.xperm;
-        let mut xcand = &mut *self.corr;
+        let mut xcur = xperm;
+        let mut xcand = corr;
         if refine.enable {
             let norms = |v: &[F]| {
                 let mut n = [F::ZERO; 2];
@@ -395,25 +371,25 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
                 }
                 n
             };
-            let nb = norms(self.bperm);
+            let nb = norms(bperm);
             let tol = [
                 refine.abstol + refine.reltol * nb[0],
                 refine.abstol + refine.reltol * nb[1],
             ];
-            Self::residual_pair(pat, self.kval, self.diag_true, xcur, self.bperm, self.res);
-            let mut ne = norms(self.res);
+            residual(xcur, res);
+            let mut ne = norms(res);
             let mut active = [ne[0] > tol[0], ne[1] > tol[1]];
             for _ in 0..refine.max_iter {
                 if !active[0] && !active[1] {
                     break;
                 }
                 // corrections in place of the residuals, candidates x + dx
-                ldl::solve_pair_in_place(pat, self.lx, self.dinv, self.res);
-                for ((c, x), d) in xcand.iter_mut().zip(xcur.iter()).zip(self.res.iter()) {
+                inverse(res);
+                for ((c, x), d) in xcand.iter_mut().zip(xcur.iter()).zip(res.iter()) {
                     *c = *x + *d;
                 }
-                Self::residual_pair(pat, self.kval, self.diag_true, xcand, self.bperm, self.res);
-                let new = norms(self.res);
+                residual(xcand, res);
+                let new = norms(res);
                 let mut accept = [false; 2];
                 for col in 0..2 {
                     if !active[col] {
@@ -444,52 +420,50 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
                 }
             }
         }
-        for (x, &i) in xcur.chunks_exact(2).zip(pat.perm) {
-            if let Some(s) = sol1.get_mut(i) {
-                *s = x[0];
-            }
-            if let Some(s) = sol2.get_mut(i) {
-                *s = x[1];
-            }
-        }
-        self.recover_bounds(rhs1, sol1);
-        self.recover_bounds(rhs2, sol2);
+        bounds.scatter::<2>(xcur, sol1, 0);
+        bounds.scatter::<2>(xcur, sol2, 1);
     }
 
     /// Solves `K sol = rhs` (natural ordering) with iterative refinement
-    /// against the unregularized matrix.
+    /// against the unregularized matrix (the full system, eliminated bound
+    /// rows included).
     pub fn solve(&mut self, rhs: &[F], sol: &mut [F], refine: &Refine<F>) {
         let pat = self.pat;
-        let nk = pat.dims.kkt_dim();
-        for ((b, x), &i) in self
-            .bperm
-            .iter_mut()
-            .zip(self.xperm.iter_mut())
-            .zip(pat.perm)
-        {
-            *b = rhs.get(i).copied().unwrap_or(F::ZERO);
-            *x = *b;
-        }
-        if !pat.bound_row.is_empty() {
-            self.reduce_rhs(rhs, 1, 0);
-            copy(self.bperm, self.xperm);
-        }
+        let nf = pat.dims.natural_dim();
+        let bounds = Bounds {
+            pat,
+            g: self.bound_g,
+            h: self.bound_h,
+            q: self.bound_q,
+            r: self.bound_r,
+        };
+        let (kval, diag_true, lx, dinv) = (&*self.kval, &*self.diag_true, &*self.lx, &*self.dinv);
         let (Some(bperm), Some(xperm), Some(res), Some(corr)) = (
-            self.bperm.get_mut(..nk),
-            self.xperm.get_mut(..nk),
-            self.res.get_mut(..nk),
-            self.corr.get_mut(..nk),
+            self.bperm.get_mut(..nf),
+            self.xperm.get_mut(..nf),
+            self.res.get_mut(..nf),
+            self.corr.get_mut(..nf),
         ) else {
             return;
         };
-        ldl::solve_in_place(pat, self.lx, self.dinv, xperm);
+        bounds.gather::<1>(rhs, bperm, xperm, 0);
+        let inverse = |v: &mut [F]| {
+            bounds.fold::<1>(v);
+            ldl::solve_in_place(pat, lx, dinv, v);
+            bounds.recover::<1>(v);
+        };
+        let residual = |x: &[F], res: &mut [F]| {
+            Self::residual(pat, kval, diag_true, x, bperm, res);
+            bounds.residual::<1>(x, bperm, res);
+        };
+        inverse(xperm);
         // the accepted solution and the candidate trade buffers, no copies
         let mut xcur = xperm;
         let mut xcand = corr;
         if refine.enable {
             let normb = norm_inf(bperm);
             let tol = refine.abstol + refine.reltol * normb;
-            Self::residual(pat, self.kval, self.diag_true, xcur, bperm, res);
+            residual(xcur, res);
             let mut norme = norm_inf(res);
             for _ in 0..refine.max_iter {
                 if !(norme > tol) {
@@ -497,11 +471,11 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
                 }
                 let last = norme;
                 // correction in place of the residual, candidate x + dx
-                ldl::solve_in_place(pat, self.lx, self.dinv, res);
+                inverse(res);
                 for ((c, x), d) in xcand.iter_mut().zip(xcur.iter()).zip(res.iter()) {
                     *c = *x + *d;
                 }
-                Self::residual(pat, self.kval, self.diag_true, xcand, bperm, res);
+                residual(xcand, res);
                 norme = norm_inf(res);
                 let ratio = last / norme;
                 if !(ratio >= refine.stop_ratio) {
@@ -513,12 +487,168 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
                 core::mem::swap(&mut xcur, &mut xcand);
             }
         }
-        let xperm = xcur;
-        for (x, &i) in xperm.iter().zip(pat.perm) {
-            if let Some(s) = sol.get_mut(i) {
+        bounds.scatter::<1>(xcur, sol, 0);
+    }
+}
+
+/// The eliminated bound rows of a factored system, for solves over the
+/// *extended* permuted layout: the `nk` factored positions, then one entry
+/// per eliminated row, each `S` wide (1, or 2 for interleaved pairs).
+///
+/// The bound row `i` on variable `j` (entry `g`, scaling `h = w_i^2`)
+/// contributes `g z_i` to row `j` and reads `g x_j - h z_i`.
+struct Bounds<'a, F> {
+    pat: &'a KktPattern<'a>,
+    g: &'a [F],
+    h: &'a [F],
+    /// `g / (h + eps)` per row.
+    q: &'a [F],
+    /// `1 / (h + eps)` per row.
+    r: &'a [F],
+}
+
+/// The `S` entries of position `k` (zeros when `k` is out of range, as for
+/// the variable of an empty row).
+#[inline(always)]
+fn load<F: Float, const S: usize>(v: &[F], k: usize) -> [F; S] {
+    let mut out = [F::ZERO; S];
+    if let Some(x) = v.get(S.wrapping_mul(k)..).and_then(|t| t.get(..S)) {
+        for (o, x) in out.iter_mut().zip(x) {
+            *o = *x;
+        }
+    }
+    out
+}
+
+/// The `S` entries of position `k`, if in range.
+#[inline(always)]
+fn entries<F, const S: usize>(v: &mut [F], k: usize) -> Option<&mut [F]> {
+    v.get_mut(S.wrapping_mul(k)..).and_then(|t| t.get_mut(..S))
+}
+
+impl<F: Float> Bounds<'_, F> {
+    /// The factored position of each bound row's variable (`NO_PARENT` or
+    /// out of range for an empty row).
+    fn positions(&self) -> impl Iterator<Item = usize> + '_ {
+        self.pat
+            .bound_col
+            .iter()
+            .map(|&j| self.pat.iperm.get(j).copied().unwrap_or(NO_PARENT))
+    }
+
+    /// Splits an extended vector into its factored part and its bound rows.
+    fn split<'v, const S: usize>(&self, v: &'v mut [F]) -> Option<(&'v mut [F], &'v mut [F])> {
+        v.split_at_mut_checked(S * self.pat.dims.kkt_dim())
+    }
+
+    /// Column `col` of `b` and of `x` set to `rhs` in the extended layout.
+    fn gather<const S: usize>(&self, rhs: &[F], b: &mut [F], x: &mut [F], col: usize) {
+        let base = self.pat.dims.n + self.pat.dims.p;
+        let (Some((bk, be)), Some((xk, xe))) = (self.split::<S>(b), self.split::<S>(x)) else {
+            return;
+        };
+        for ((b, x), &i) in bk
+            .chunks_exact_mut(S)
+            .zip(xk.chunks_exact_mut(S))
+            .zip(self.pat.perm)
+        {
+            if let (Some(b), Some(x)) = (b.get_mut(col), x.get_mut(col)) {
+                *b = rhs.get(i).copied().unwrap_or(F::ZERO);
+                *x = *b;
+            }
+        }
+        for ((b, x), &row) in be
+            .chunks_exact_mut(S)
+            .zip(xe.chunks_exact_mut(S))
+            .zip(self.pat.bound_row)
+        {
+            if let (Some(b), Some(x)) = (b.get_mut(col), x.get_mut(col)) {
+                *b = rhs.get(base + row).copied().unwrap_or(F::ZERO);
+                *x = *b;
+            }
+        }
+    }
+
+    /// `sol` (natural ordering) set to column `col` of `v`.
+    fn scatter<const S: usize>(&self, v: &[F], sol: &mut [F], col: usize) {
+        let base = self.pat.dims.n + self.pat.dims.p;
+        let Some((kept, ext)) = v.split_at_checked(S * self.pat.dims.kkt_dim()) else {
+            return;
+        };
+        for (x, &i) in kept.chunks_exact(S).zip(self.pat.perm) {
+            if let (Some(s), Some(x)) = (sol.get_mut(i), x.get(col)) {
                 *s = *x;
             }
         }
-        self.recover_bounds(rhs, sol);
+        for (x, &row) in ext.chunks_exact(S).zip(self.pat.bound_row) {
+            if let (Some(s), Some(x)) = (sol.get_mut(base + row), x.get(col)) {
+                *s = *x;
+            }
+        }
+    }
+
+    /// Folds the bound rows' right-hand sides into their variables:
+    /// `v_j += g v_i / (h + eps)`.
+    fn fold<const S: usize>(&self, v: &mut [F]) {
+        let Some((kept, ext)) = self.split::<S>(v) else {
+            return;
+        };
+        for ((e, k), &q) in ext.chunks_exact(S).zip(self.positions()).zip(self.q) {
+            if let Some(x) = entries::<F, S>(kept, k) {
+                for (x, e) in x.iter_mut().zip(e) {
+                    *x += q * *e;
+                }
+            }
+        }
+    }
+
+    /// Recovers the bound rows' multipliers after the reduced solve:
+    /// `v_i = (g v_j - v_i) / (h + eps)`.
+    fn recover<const S: usize>(&self, v: &mut [F]) {
+        let Some((kept, ext)) = self.split::<S>(v) else {
+            return;
+        };
+        for (((e, k), &q), &r) in ext
+            .chunks_exact_mut(S)
+            .zip(self.positions())
+            .zip(self.q)
+            .zip(self.r)
+        {
+            let x = load::<F, S>(kept, k);
+            for (e, x) in e.iter_mut().zip(x) {
+                *e = q * x - r * *e;
+            }
+        }
+    }
+
+    /// Completes `res = b - K x` over the kept rows with the bound rows'
+    /// terms: `res_j -= g z_i` and `res_i = b_i - (g x_j - h z_i)`.
+    fn residual<const S: usize>(&self, x: &[F], b: &[F], res: &mut [F]) {
+        let nk = self.pat.dims.kkt_dim();
+        let (Some((xk, xe)), Some((_, be)), Some((rk, re))) = (
+            x.split_at_checked(S * nk),
+            b.split_at_checked(S * nk),
+            res.split_at_mut_checked(S * nk),
+        ) else {
+            return;
+        };
+        for (((((z, b), r), k), &g), &h) in xe
+            .chunks_exact(S)
+            .zip(be.chunks_exact(S))
+            .zip(re.chunks_exact_mut(S))
+            .zip(self.positions())
+            .zip(self.g)
+            .zip(self.h)
+        {
+            let xj = load::<F, S>(xk, k);
+            for ((r, b), (z, xj)) in r.iter_mut().zip(b).zip(z.iter().zip(xj)) {
+                *r = *b - (g * xj - h * *z);
+            }
+            if let Some(rj) = entries::<F, S>(rk, k) {
+                for (rj, z) in rj.iter_mut().zip(z) {
+                    *rj -= g * *z;
+                }
+            }
+        }
     }
 }

@@ -136,10 +136,11 @@ impl ConicDims {
         let equil = 2 * n + 2 * mt;
         // cone scaling points, lambda, eta
         let cones = 2 * self.m + self.num_soc;
-        // KKT values, true diagonal, factor, pivots, (paired) refinement
-        // vectors, and the eliminated bounds with the diagonal of `P`
-        let bounds = if self.nb > 0 { 2 * self.nb + n } else { 0 };
-        let kkt = self.nnz_kkt + self.nnz_l + 12 * nk + bounds;
+        // KKT values, true diagonal, factor, pivots, the (paired)
+        // refinement vectors over every row, and the eliminated bounds with
+        // the diagonal of `P`
+        let bounds = if self.nb > 0 { 4 * self.nb + n } else { 0 };
+        let kkt = self.nnz_kkt + self.nnz_l + 4 * nk + 8 * nn + bounds;
         vectors + data + equil + cones + kkt
     }
 
