@@ -143,18 +143,21 @@ fn eliminate_supernode<F: Float>(
 ) -> Option<()> {
     let w = run.len();
     let cp = pat.l_colptr.get(j..j + w)?;
+    let rowval = pat.l_rowval;
     let mut q = 0;
     while q < w {
         let b = (w - q).min(BLOCK);
+        let (cp, run) = (cp.get(q..q + b)?, run.get(q..q + b)?);
+        let jq = j + q;
         match b {
-            8 => eliminate_block::<F, 8>(pat, j + q, cp.get(q..)?, run.get(q..)?, lx, dinv, y, dk)?,
-            7 => eliminate_block::<F, 7>(pat, j + q, cp.get(q..)?, run.get(q..)?, lx, dinv, y, dk)?,
-            6 => eliminate_block::<F, 6>(pat, j + q, cp.get(q..)?, run.get(q..)?, lx, dinv, y, dk)?,
-            5 => eliminate_block::<F, 5>(pat, j + q, cp.get(q..)?, run.get(q..)?, lx, dinv, y, dk)?,
-            4 => eliminate_block::<F, 4>(pat, j + q, cp.get(q..)?, run.get(q..)?, lx, dinv, y, dk)?,
-            3 => eliminate_block::<F, 3>(pat, j + q, cp.get(q..)?, run.get(q..)?, lx, dinv, y, dk)?,
-            2 => eliminate_block::<F, 2>(pat, j + q, cp.get(q..)?, run.get(q..)?, lx, dinv, y, dk)?,
-            _ => eliminate_block::<F, 1>(pat, j + q, cp.get(q..)?, run.get(q..)?, lx, dinv, y, dk)?,
+            8 => eliminate_block::<F, 8>(rowval, jq, cp, run, lx, dinv, y, dk)?,
+            7 => eliminate_block::<F, 7>(rowval, jq, cp, run, lx, dinv, y, dk)?,
+            6 => eliminate_block::<F, 6>(rowval, jq, cp, run, lx, dinv, y, dk)?,
+            5 => eliminate_block::<F, 5>(rowval, jq, cp, run, lx, dinv, y, dk)?,
+            4 => eliminate_block::<F, 4>(rowval, jq, cp, run, lx, dinv, y, dk)?,
+            3 => eliminate_block::<F, 3>(rowval, jq, cp, run, lx, dinv, y, dk)?,
+            2 => eliminate_block::<F, 2>(rowval, jq, cp, run, lx, dinv, y, dk)?,
+            _ => eliminate_block::<F, 1>(rowval, jq, cp, run, lx, dinv, y, dk)?,
         }
         q += b;
     }
@@ -162,11 +165,12 @@ fn eliminate_supernode<F: Float>(
 }
 
 /// One block of [`eliminate_supernode`]: columns `j..j + B`, their column
-/// pointers `cp` and row-`k` slots `run` (both starting at column `j`).
+/// pointers `cp` and row-`k` slots `run` (`B` entries each), with the
+/// factor's row indices `l_rowval`.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn eliminate_block<F: Float, const B: usize>(
-    pat: &KktPattern<'_>,
+    l_rowval: &[usize],
     j: usize,
     cp: &[usize],
     run: &[usize],
@@ -175,41 +179,58 @@ fn eliminate_block<F: Float, const B: usize>(
     y: &mut [F],
     dk: &mut F,
 ) -> Option<()> {
+    let cp: &[usize; B] = cp.try_into().ok()?;
+    let run: &[usize; B] = run.try_into().ok()?;
+    let c_last = cp[B - 1];
+    let p_last = run[B - 1];
+    let n = p_last.checked_sub(c_last)?;
+    let rows = l_rowval.get(c_last..p_last)?;
     let mut v = [F::ZERO; B];
+    let mut seg: [&[F]; B] = [&[]; B];
     {
-        // the block's own triangle: row j + t of column j + a sits at
-        // cp[a] + (t - a - 1)
-        let ys = y.get_mut(j..j + B)?;
+        // column j + a holds the block's own triangle (rows j + a + 1 ..
+        // j + B) and then the rows of the block's last column
+        let ys: &mut [F; B] = y.get_mut(j..j + B)?.try_into().ok()?;
         for a in 0..B {
-            let c = *cp.get(a)?;
-            let own = lx.get(c..c + (B - 1 - a))?;
-            let va = *ys.get(a)?;
-            for (t, l) in ys.get_mut(a + 1..)?.iter_mut().zip(own) {
+            let c = cp[a];
+            let col = lx.get(c..c + (B - 1 - a) + n)?;
+            let (own, s) = col.split_at_checked(B - 1 - a)?;
+            seg[a] = s;
+            let va = ys[a];
+            for (t, l) in ys[a + 1..].iter_mut().zip(own) {
                 *t -= *l * va;
             }
-            *v.get_mut(a)? = va;
+            v[a] = va;
         }
     }
-    let c_last = *cp.get(B - 1)?;
-    let p_last = *run.get(B - 1)?;
-    let n = p_last.checked_sub(c_last)?;
-    let rows = pat.l_rowval.get(c_last..p_last)?;
-    let mut seg: [&[F]; B] = [&[]; B];
-    for (a, s) in seg.iter_mut().enumerate() {
-        let start = cp.get(a)? + (B - 1 - a);
-        *s = lx.get(start..start + n)?;
+    // two independent rows at a time, each receiving the columns in order
+    let (pairs, odd) = rows.as_chunks::<2>();
+    let mut seg2: [&[[F; 2]]; B] = [&[]; B];
+    for (s2, s) in seg2.iter_mut().zip(&seg) {
+        *s2 = s.as_chunks::<2>().0;
     }
-    for (i, &r) in rows.iter().enumerate() {
-        if let Some(t) = y.get_mut(r) {
-            let mut acc = *t;
-            for (s, &va) in seg.iter().zip(&v) {
-                acc -= s.get(i).copied().unwrap_or(F::ZERO) * va;
-            }
-            *t = acc;
+    for (i, &[r0, r1]) in pairs.iter().enumerate() {
+        let (Some(&t0), Some(&t1)) = (y.get(r0), y.get(r1)) else {
+            return None;
+        };
+        let mut acc = [t0, t1];
+        for (s, &va) in seg2.iter().zip(&v) {
+            let l = s.get(i).copied().unwrap_or([F::ZERO; 2]);
+            acc[0] -= l[0] * va;
+            acc[1] -= l[1] * va;
         }
+        *y.get_mut(r0)? = acc[0];
+        *y.get_mut(r1)? = acc[1];
     }
-    let ys = y.get_mut(j..j + B)?;
-    let dv = dinv.get(j..j + B)?;
+    if let Some(t) = odd.first().and_then(|&r| y.get_mut(r)) {
+        let mut acc = *t;
+        for (s, &va) in seg.iter().zip(&v) {
+            acc -= s.last().copied().unwrap_or(F::ZERO) * va;
+        }
+        *t = acc;
+    }
+    let ys: &mut [F; B] = y.get_mut(j..j + B)?.try_into().ok()?;
+    let dv: &[F; B] = dinv.get(j..j + B)?.try_into().ok()?;
     for (((t, &va), &di), &pos) in ys.iter_mut().zip(&v).zip(dv).zip(run) {
         *t = F::ZERO;
         let lki = va * di;
@@ -575,13 +596,13 @@ mod tests {
         }
     }
 
-    fn factor_with(d: &Symbolic, snode: &[usize], kval: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    fn factor_with<F: Float>(d: &Symbolic, snode: &[usize], kval: &[F]) -> (Vec<F>, Vec<F>) {
         let nk = d.nk;
         let (mut lx, mut dd, mut dinv, mut y) = (
-            vec![0.0; d.l_rowval.len()],
-            vec![0.0; nk],
-            vec![0.0; nk],
-            vec![0.0; nk],
+            vec![F::ZERO; d.l_rowval.len()],
+            vec![F::ZERO; nk],
+            vec![F::ZERO; nk],
+            vec![F::ZERO; nk],
         );
         factor(
             &d.pattern(snode),
@@ -591,11 +612,40 @@ mod tests {
             &mut dd,
             &mut dinv,
             &mut y,
-            1e-14,
-            1e-7,
+            F::from_f64(1e-14),
+            F::from_f64(1e-7),
         )
         .expect("finite pivots");
         (lx, dd)
+    }
+
+    /// Blocks of the supernodal factorization whose rows above the row
+    /// being factored are odd in number (the single-row tail of the
+    /// two-row loop), following [`factor`]'s walk.
+    fn odd_shared_blocks(d: &Symbolic, snode: &[usize]) -> usize {
+        let mut odd = 0;
+        for k in 0..d.nk {
+            let cols = &d.lrow_col[d.lrow_ptr[k]..d.lrow_ptr[k + 1]];
+            let poss = &d.lrow_pos[d.lrow_ptr[k]..d.lrow_ptr[k + 1]];
+            let mut t = 0;
+            while t < cols.len() {
+                let j = cols[t];
+                let end = snode[j].min(k);
+                if end <= j + 1 {
+                    t += 1;
+                    continue;
+                }
+                let mut q = j;
+                while q < end {
+                    let last = (q + BLOCK).min(end) - 1;
+                    let n = poss[t + (last - j)] - d.l_colptr[last];
+                    odd += n % 2;
+                    q = last + 1;
+                }
+                t += end - j;
+            }
+        }
+        odd
     }
 
     /// Deterministic pseudo-random numbers in `[0, 1)`.
@@ -611,6 +661,7 @@ mod tests {
         let mut state = 7u64;
         let mut widest = 0;
         let mut shared = 0;
+        let mut odd = 0;
         for case in 0..60 {
             let nk = 4 + case % 23;
             let density = [0.08, 0.15, 0.3, 0.6, 1.0][case % 5];
@@ -646,11 +697,27 @@ mod tests {
                     });
                 }
             }
+            odd += odd_shared_blocks(&d, &snode);
             let blocked = factor_with(&d, &snode, &kval);
             // the column kernel (no map) and a map of single columns
             let column = factor_with(&d, &[], &kval);
             let single = factor_with(&d, &singles, &kval);
             let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            // the same in single precision
+            let kval32: Vec<f32> = kval.iter().map(|&v| v as f32).collect();
+            let blocked32 = factor_with(&d, &snode, &kval32);
+            let column32 = factor_with(&d, &[], &kval32);
+            let bits32 = |v: &[f32]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(
+                bits32(&blocked32.0),
+                bits32(&column32.0),
+                "f32 L, case {case}"
+            );
+            assert_eq!(
+                bits32(&blocked32.1),
+                bits32(&column32.1),
+                "f32 D, case {case}"
+            );
             assert_eq!(bits(&blocked.0), bits(&column.0), "L, case {case}");
             assert_eq!(bits(&blocked.1), bits(&column.1), "D, case {case}");
             assert_eq!(
@@ -665,8 +732,8 @@ mod tests {
             );
         }
         assert!(
-            widest >= 8 && shared >= 20,
-            "coverage: widest {widest}, shared {shared}"
+            widest >= 8 && shared >= 20 && odd >= 20,
+            "coverage: widest {widest}, shared {shared}, odd row counts {odd}"
         );
     }
 
