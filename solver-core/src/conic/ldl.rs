@@ -320,7 +320,9 @@ pub(crate) fn solve_in_place<F: Float>(pat: &KktPattern<'_>, lx: &[F], dinv: &[F
         };
         let mut acc = x.get(j).copied().unwrap_or(F::ZERO) * dj;
         for (r, l) in rows.iter().zip(vals) {
-            acc -= *l * x.get(*r).copied().unwrap_or(F::ZERO);
+            if let Some(&xr) = x.get(*r) {
+                acc -= *l * xr;
+            }
         }
         if let Some(xj) = x.get_mut(j) {
             *xj = acc;
