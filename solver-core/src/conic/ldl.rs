@@ -343,6 +343,8 @@ pub(crate) fn solve_pair_in_place<F: Float>(
     let Some(xx) = xx.get_mut(..2 * nk) else {
         return;
     };
+    // one pair per position
+    let xx = xx.as_chunks_mut::<2>().0;
     let Some(colptr) = pat.l_colptr.get(..=nk) else {
         return;
     };
@@ -379,19 +381,18 @@ pub(crate) fn solve_pair_in_place<F: Float>(
             return;
         };
         let d = dinv.get(j).copied().unwrap_or(F::ZERO);
-        let (mut a, mut b) = match xx.get(2 * j..2 * j + 2) {
-            Some(p) => (p[0] * d, p[1] * d),
-            None => return,
+        let Some(&[a0, b0]) = xx.get(j) else {
+            return;
         };
+        let (mut a, mut b) = (a0 * d, b0 * d);
         for (r, l) in rows.iter().zip(vals) {
-            if let Some(p) = xx.get(2 * *r..2 * *r + 2) {
+            if let Some(p) = xx.get(*r) {
                 a -= *l * p[0];
                 b -= *l * p[1];
             }
         }
-        if let Some(p) = xx.get_mut(2 * j..2 * j + 2) {
-            p[0] = a;
-            p[1] = b;
+        if let Some(p) = xx.get_mut(j) {
+            *p = [a, b];
         }
     }
 }
@@ -403,12 +404,11 @@ fn forward_column_pair<F: Float>(
     pat: &KktPattern<'_>,
     colptr: &[usize],
     lx: &[F],
-    xx: &mut [F],
+    xx: &mut [[F; 2]],
     j: usize,
 ) {
-    let (a, b) = match xx.get(2 * j..2 * j + 2) {
-        Some(p) => (p[0], p[1]),
-        None => return,
+    let Some(&[a, b]) = xx.get(j) else {
+        return;
     };
     if a == F::ZERO && b == F::ZERO {
         return;
@@ -420,7 +420,7 @@ fn forward_column_pair<F: Float>(
         return;
     };
     for (r, l) in rows.iter().zip(vals) {
-        if let Some(p) = xx.get_mut(2 * *r..2 * *r + 2) {
+        if let Some(p) = xx.get_mut(*r) {
             p[0] -= *l * a;
             p[1] -= *l * b;
         }
@@ -438,20 +438,20 @@ fn forward_block_pair<F: Float, const B: usize>(
     pat: &KktPattern<'_>,
     colptr: &[usize],
     lx: &[F],
-    xx: &mut [F],
+    xx: &mut [[F; 2]],
     j: usize,
 ) -> Option<()> {
     let cp = colptr.get(j..=j + B)?;
     let mut v = [[F::ZERO; 2]; B];
     {
-        let xs = xx.get_mut(2 * j..2 * (j + B))?;
+        let xs = xx.get_mut(j..j + B)?;
         for a in 0..B {
             let c = *cp.get(a)?;
             let own = lx.get(c..c + (B - 1 - a))?;
-            let (head, tail) = xs.split_at_mut_checked(2 * a + 2)?;
-            let va = [*head.get(2 * a)?, *head.get(2 * a + 1)?];
+            let (head, tail) = xs.split_at_mut_checked(a + 1)?;
+            let va = *head.get(a)?;
             if va != [F::ZERO; 2] {
-                for (t, l) in tail.chunks_exact_mut(2).zip(own) {
+                for (t, l) in tail.iter_mut().zip(own) {
                     t[0] -= *l * va[0];
                     t[1] -= *l * va[1];
                 }
@@ -471,15 +471,14 @@ fn forward_block_pair<F: Float, const B: usize>(
         *s = lx.get(start..start + n)?;
     }
     for (i, &r) in rows.iter().enumerate() {
-        if let Some(p) = xx.get_mut(2 * r..2 * r + 2) {
+        if let Some(p) = xx.get_mut(r) {
             let (mut t0, mut t1) = (p[0], p[1]);
             for (s, va) in seg.iter().zip(&v) {
                 let l = s.get(i).copied().unwrap_or(F::ZERO);
                 t0 -= l * va[0];
                 t1 -= l * va[1];
             }
-            p[0] = t0;
-            p[1] = t1;
+            *p = [t0, t1];
         }
     }
     Some(())
