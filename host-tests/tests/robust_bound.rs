@@ -9,15 +9,22 @@
 //! in a child process running this test binary):
 //!
 //! ```text
-//! bound(S, K) = base + S * per_scvx + S * K * per_conic
+//! bound(S, K) = R * (base + S * per_scvx + S * K * per_conic)
 //! ```
+//!
+//! where `R` = [`RUNS`]: a conic solve that ends without a solution may run
+//! the method a second time from a fresh start (the recovery with scaled
+//! right-hand sides, `solver_core::conic::Settings::equilibrate_rhs`), at
+//! most repeating its set-up and its `K` iterations, so every term doubles
+//! (a loose bound, but one by construction).
 //!
 //! * `per_conic`: instructions of one interior-point iteration with
 //!   iterative refinement forced to its limit on every KKT solve (zero
 //!   refinement tolerances, stop ratio 0), the most the linear algebra of an
 //!   iteration can do: the difference between two single-subproblem runs
-//!   with zero conic tolerances (so every conic solve runs to its limit) of
-//!   `K2` and `K1` iterations, over `K2 - K1`;
+//!   with zero conic tolerances (so every conic solve runs to its limit,
+//!   in one run: the right-hand sides scaled from the start, no recovery)
+//!   of `K2` and `K1` iterations, over `K2 - K1`;
 //! * `per_scvx`: the rest of one SCvx iteration (discretization, assembly,
 //!   equilibration, initial point, the solve's set-up and unscaling), from
 //!   two runs of `S2` and `S1` SCvx iterations with zero SCvx tolerances
@@ -57,6 +64,10 @@ const K2: usize = 9;
 const S1: usize = 2;
 const S2: usize = 5;
 
+/// Runs of the interior-point method per conic solve at most (the first
+/// and a recovery).
+const RUNS: usize = 2;
+
 /// Environment variable that selects the child's work.
 const CHILD_VAR: &str = "ROBUST_BOUND_CHILD";
 
@@ -86,8 +97,10 @@ fn force_refinement(s: &mut Settings<f64>) {
     s.iterative_refinement_stop_ratio = 0.0;
 }
 
-/// No conic solve can stop before its iteration limit.
+/// No conic solve can stop before its iteration limit, and each runs the
+/// method once (scaled right-hand sides from the start: no recovery).
 fn never_converge(s: &mut Settings<f64>) {
+    s.equilibrate_rhs = true;
     s.tol_gap_abs = 0.0;
     s.tol_gap_rel = 0.0;
     s.tol_feas = 0.0;
@@ -344,26 +357,30 @@ struct Units {
 }
 
 impl Units {
-    /// The bound at `s` SCvx iterations and `c` conic iterations in all.
+    /// The bound at `s` SCvx iterations and `c` conic iterations in all,
+    /// each conic solve's set-up counted [`RUNS`] times (a recovery is not
+    /// visible in the counts).
     fn at(&self, s: usize, c: usize) -> f64 {
-        self.base + s as f64 * self.per_scvx + c as f64 * self.per_conic
+        RUNS as f64 * (self.base + s as f64 * self.per_scvx) + c as f64 * self.per_conic
     }
 
-    /// The bound at the iteration limits.
+    /// The bound at the iteration limits: [`RUNS`] runs of the limit in
+    /// every conic solve.
     fn worst(&self) -> f64 {
         let s = self.limit_scvx.max(1);
         self.at(
             if self.limit_scvx == 0 { 0 } else { s },
-            s * self.limit_conic,
+            RUNS * s * self.limit_conic,
         )
     }
 
     /// The bound at the iteration counts of an observed run: its solved
-    /// subproblems' conic iterations, plus the limit for a subproblem that
-    /// failed (its count is not reported).
+    /// subproblems' conic iterations (of both runs after a recovery), plus
+    /// [`RUNS`] times the limit for a subproblem that failed (its count is
+    /// not reported).
     fn at_run(&self, r: &Run) -> f64 {
         let failed = r.scvx.saturating_sub(r.observed_scvx);
-        self.at(r.scvx, r.conic + failed * self.limit_conic)
+        self.at(r.scvx, r.conic + failed * RUNS * self.limit_conic)
     }
 }
 

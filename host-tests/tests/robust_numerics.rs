@@ -769,9 +769,9 @@ fn scvx_absurd_guess_obstacle_avoidance_after_the_first_step() {
 }
 
 /// From the absurd guess the generated obstacle-avoidance solver converges
-/// (135 iterations, tf 1.993, a local solution 1.7x the cold start's 1.200)
+/// (28 iterations, tf 3.994, a local solution 3.3x the cold start's 1.200)
 /// to a flight that holds: through the description's interpreted dynamics
-/// its nodes follow from each other (scaled defect 2.0e-5 by the adaptive
+/// its nodes follow from each other (scaled defect 2.8e-5 by the adaptive
 /// integrator at relative tolerance 1e-10, within the solver's defect
 /// tolerance 1e-4), and its controls propagated with 4000 RK4 steps per
 /// interval (not the crate's 40) stay out of the keep-out zones and inside
@@ -845,7 +845,7 @@ fn scvx_absurd_guess_obstacle_avoidance_flies() {
         let tol = pb.settings.tol_defect;
         assert!(inf.defect_max <= tol, "{inf:?}");
         // absolute, over states whose scales reach 200: the scaled test is
-        // the one above (measured 3.9e-4 absolute)
+        // the one above (measured 5.6e-4 absolute)
         assert!(prop.max_defect <= 1e-3, "{prop:?}");
         let eps = s.settings.ctcs_tolerance;
         assert!(prop.max_ctcs_increment < 3.0 * eps, "{prop:?}");
@@ -866,16 +866,57 @@ fn scvx_absurd_guess_obstacle_avoidance_flies() {
 }
 
 /// From twice outside every bound neither solver converges within its 200
-/// iterations (both first subproblems carry virtual controls of 3e6 with
-/// `|b|` up to 1e7, where the generated conic solver ends `AlmostSolved`
-/// at its iteration limit 2.1% above Clarabel's optimum, so the paths
-/// separate at the first step); both return their best iterate at the same
-/// final time (measured 2.32294 and 2.32269, 1.1e-4 apart).
+/// iterations. Both first subproblems carry virtual controls of 3e6 with
+/// `|b|` up to 1e7; the generated conic solver solves its own (after the
+/// recovery with scaled right-hand sides, 200 + 19 iterations) to the
+/// 1e-8 gap, as Clarabel does the reference's, but at that gap the step
+/// is fixed only to about 0.2 in scaled units (measured 0.17 apart; the
+/// virtual controls, which enter the cost linearly, 7e4 apart), so the two
+/// paths separate at the first step and reach the limit at other final
+/// times (measured 2.1039 and 2.3227). The reference started from the
+/// generated solver's first iterate, with one iteration fewer, returns its
+/// final time (measured 2.103926 and 2.103870, 2.6e-5 apart).
 #[test]
 fn scvx_twice_outside_obstacle_avoidance() {
+    use host_tests::reference::lockstep::Capture;
     big_stack(|| {
-        let (_, r, _) = from_guess!(obstacle_avoidance, Offset::Twice, 1e-3);
+        use obstacle_avoidance::solver;
+        let (x, u, tf) = guess!(obstacle_avoidance, Offset::Twice);
+        let mut s = Box::new(solver::Solver::new());
+        s.set_guess(&x, &u, tf);
+        let mut cap = Capture::default();
+        let r = s.solve(&mut cap);
         assert_eq!(r.status, scvx::Status::IterationLimit);
+        let mut pb = reference::Problem::from_file(&source_path("obstacle_avoidance"))
+            .expect("problem file");
+        pb.settings.integrator = Integrator::Rk4 {
+            substeps: pb.settings.substeps,
+        };
+        let start = reference::Trajectory {
+            x: x.iter().flatten().copied().collect(),
+            u: u.iter().flatten().copied().collect(),
+            s: vec![tf; obstacle_avoidance::model::NODES - 1],
+        };
+        let from_guess = reference::solve(&pb, Some(start));
+        assert_eq!(from_guess.status, reference::Status::IterationLimit);
+        pb.settings.max_iterations -= 1;
+        let rr = reference::solve(&pb, Some(cap.snapshots[1].reference.clone()));
+        println!(
+            "generated {:?} in {} it, tf {:.9}; reference from the guess {:?} in {} it, tf {:.9}; \
+             from the generated first iterate {:?} in {} it, tf {:.9}",
+            r.status,
+            r.iterations,
+            r.final_time,
+            from_guess.status,
+            from_guess.iterations,
+            from_guess.final_time,
+            rr.status,
+            rr.iterations,
+            rr.final_time
+        );
+        assert_eq!(rr.status, reference::Status::IterationLimit);
+        let gap = (rr.final_time - r.final_time).abs() / r.final_time;
+        assert!(gap <= 1e-3, "{} vs {}", rr.final_time, r.final_time);
     });
 }
 
@@ -905,13 +946,15 @@ fn scvx_twice_outside_three_link_arm() {
 /// [`scvx_absurd_guess_obstacle_avoidance`]) is feasible: the generated
 /// solver's first step, placed in the reference's columns with the virtual
 /// control of every dynamics row set to what the row leaves over,
-/// satisfies the reference's subproblem (equalities to 1.6e-16 of `|b|`, no
+/// satisfies the reference's subproblem (equalities to 1.1e-15 of `|b|`, no
 /// inequality violated). Clarabel at the tight and at the default
-/// tolerances reports it `PrimalInfeasible` after 2 and 3 iterations with
+/// tolerances reports it `PrimalInfeasible` after 3 and 2 iterations with
 /// certificates that do not hold on the data (`max|A'y| / max|y|` 6.7e-4
 /// and 2.9e-2 where its own test asks for 1e-8 `|b'y|`, 7.3e-5 and 4.0e-5);
 /// without equilibration, the reference's retry, it solves it in 24
-/// iterations, 1.05% below the generated step's objective.
+/// iterations to the generated step's objective (2.48485038e8, 3e-9
+/// apart: the generated conic solver's recovery, see
+/// `conic_obstacle_subproblem.rs`).
 #[test]
 fn absurd_guess_obstacle_avoidance_first_subproblem_is_feasible() {
     use clarabel::solver::{DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
@@ -1098,21 +1141,23 @@ fn far_bound_1e10_is_not_solved_wrongly() {
 }
 
 /// Both converge from the absurd guess, to different local solutions: the
-/// generated solver in 135 iterations to tf 1.993, the reference in 39 to
+/// generated solver in 28 iterations to tf 3.994, the reference in 39 to
 /// tf 3.865 (the cold start's optimum is 1.200). The two part at the first
 /// step. Its subproblem (|A| up to 1.7e7, |b| up to 4.6e7, discretizations
-/// equal to 3e-16) is feasible, and
-/// [`absurd_guess_obstacle_avoidance_first_subproblem_is_feasible`] checks
-/// what each solver makes of it: the generated conic solver ends
-/// `AlmostSolved` at its 200-iteration limit, 1.05% above the optimum
-/// (objective 2.5109e8 against 2.4849e8), while Clarabel solves it exactly
-/// once its equilibration is off. From the generated solver's first step
-/// the reference follows it to the same solution
+/// equal to 3e-16) is feasible, and both solve it to the 1e-8 gap
+/// ([`absurd_guess_obstacle_avoidance_first_subproblem_is_feasible`]; the
+/// generated conic solver after its recovery, objectives 3e-9 apart), but
+/// with an objective of 2.5e8 that gap fixes the step only to about 1 in
+/// scaled units (trust-region weight 2): measured 0.023 apart in states,
+/// controls and dilations, 1.5e5 in the virtual controls, which enter the
+/// cost linearly; Clarabel's own answers at the gaps 1e-8 and 1e-10 are 15
+/// apart. From the generated solver's first step the reference follows it
+/// to the same solution
 /// ([`scvx_absurd_guess_obstacle_avoidance_after_the_first_step`]).
 #[test]
-#[ignore = "both converge from the absurd guess but to different local solutions (generated: 135 \
-            iterations, tf 1.993; reference: 39, tf 3.865): the generated conic solver ends its \
-            first subproblem AlmostSolved at its iteration limit, 1.05% above the optimum"]
+#[ignore = "both converge from the absurd guess but to different local solutions (generated: 28 \
+            iterations, tf 3.994; reference: 39, tf 3.865): both solve the first subproblem to \
+            the 1e-8 gap, which fixes its step only to about 1 in scaled units (0.023 apart)"]
 fn scvx_absurd_guess_obstacle_avoidance() {
     big_stack(|| {
         absurd_guess!(obstacle_avoidance, 1e-3);

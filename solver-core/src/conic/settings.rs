@@ -8,7 +8,8 @@ use crate::float::Float;
 /// compared one to one.
 #[derive(Clone, Copy, Debug)]
 pub struct Settings<F> {
-    /// Hard limit on interior-point iterations.
+    /// Hard limit on interior-point iterations of one run of the method (a
+    /// recovery, see [`Settings::equilibrate_rhs`], runs it twice).
     pub max_iter: usize,
     /// Largest fraction of the step to the cone boundary.
     pub max_step_fraction: F,
@@ -48,6 +49,14 @@ pub struct Settings<F> {
     /// infinity norm (and the primal variables with them). Off by default;
     /// on in [`Settings::single_precision`], where large right-hand sides
     /// exhaust the precision of the cone iterates.
+    ///
+    /// When off, a run that ends [`AlmostSolved`](super::Status::AlmostSolved),
+    /// [`MaxIterations`](super::Status::MaxIterations) or
+    /// [`NumericalError`](super::Status::NumericalError) while `|b, h|`
+    /// exceeds 1 after the equilibration is followed by a second run from
+    /// a fresh start with this scaling (a recovery: right-hand sides many
+    /// orders above the other data can stall the method); the better of
+    /// the two answers is returned. When on, there is no second run.
     pub equilibrate_rhs: bool,
     /// Static regularization added to (subtracted from) the KKT diagonal.
     pub static_regularization_constant: F,

@@ -97,7 +97,8 @@ impl Status {
 pub struct Info<F> {
     /// How the solve ended.
     pub status: Status,
-    /// Interior-point iterations taken.
+    /// Interior-point iterations taken (of both runs after a recovery, see
+    /// [`Settings::equilibrate_rhs`]).
     pub iterations: usize,
     /// Primal objective `1/2 x'Px + c'x` at the returned point.
     pub objective: F,
@@ -116,7 +117,9 @@ pub struct Info<F> {
 /// One line of the iteration log.
 #[derive(Clone, Copy, Debug)]
 pub struct IterationRecord<F> {
-    /// Iteration number (0 is the initial point).
+    /// Iteration number (0 is the initial point; a recovery's records
+    /// continue from the first run's last number, which its initial point
+    /// repeats).
     pub iteration: usize,
     /// Primal objective.
     pub primal_objective: F,
@@ -444,6 +447,11 @@ pub fn solve_checked<F: Float, O: ConicObserver<F>>(
 /// floats; nothing else is allocated. The data are checked first: a NaN or
 /// infinity, a sparsity that differs from the pattern, or short slices give
 /// [`Status::InvalidInput`] without touching the numerics.
+///
+/// A run that ends without a solution or a certificate may be followed by a
+/// second one with the right-hand sides scaled (see
+/// [`Settings::equilibrate_rhs`]), so a solve takes at most twice
+/// [`Settings::max_iter`] iterations.
 pub fn solve<F: Float, O: ConicObserver<F>>(
     pattern: &KktPattern<'_>,
     problem: &Problem<'_, F>,
@@ -488,7 +496,43 @@ fn solve_unchecked_structure<F: Float, O: ConicObserver<F>>(
     }
 }
 
-#[allow(clippy::too_many_lines)]
+/// How good an ending is: a solution, then a reduced-accuracy solution or
+/// an infeasibility certificate, then no answer.
+fn rank(status: Status) -> u8 {
+    match status {
+        Status::Solved => 0,
+        Status::AlmostSolved | Status::PrimalInfeasible | Status::DualInfeasible => 1,
+        Status::MaxIterations | Status::NumericalError | Status::InvalidInput => 2,
+    }
+}
+
+/// One run of the method and whether the recovery applies to it.
+struct Attempt<F> {
+    info: Info<F>,
+    /// It ended without a solution to the full tolerances or a certificate,
+    /// without the right-hand-side scaling while `|b, h|` exceeds 1 after
+    /// the equilibration (so the scaling would change the problem).
+    recoverable: bool,
+}
+
+/// Runs the method; when that ends `AlmostSolved`, `MaxIterations` or
+/// `NumericalError` without [`Settings::equilibrate_rhs`] and with
+/// `|b, h| > 1` after the equilibration, runs it once more from a fresh
+/// start with the right-hand sides scaled to unit norm and keeps the better
+/// answer ([`rank`]; the first on a tie).
+///
+/// With right-hand sides far above the other data (an SCvx subproblem
+/// about a guess far outside the bounds: `|b| = 4.6e7` against a unit
+/// cost) the iterates `x, s` grow with `|b, h|` while the multipliers
+/// shrink, and near the optimum the scalings `W'W` of the inactive rows
+/// reach `1e16` and more. The static regularization, absolute, then
+/// exceeds the curvature left in some directions of the reduced system;
+/// refinement against the unregularized matrix contracts by less than its
+/// stop ratio and stops, and the Newton directions miss their own
+/// equations by as much as the residuals they are meant to remove: the
+/// steps shrink and the dual residual stalls. Scaling the right-hand
+/// sides to unit norm (the variables with them) keeps those scalings in
+/// range.
 fn run<F: Float, O: ConicObserver<F>>(
     pat: &KktPattern<'_>,
     pr: &Problem<'_, F>,
@@ -497,6 +541,57 @@ fn run<F: Float, O: ConicObserver<F>>(
     out: &mut SolutionMut<'_, F>,
     observer: &mut O,
 ) -> Option<Info<F>> {
+    let first = attempt(
+        pat,
+        pr,
+        st,
+        st.equilibrate_rhs,
+        work,
+        out,
+        observer,
+        0,
+        None,
+    )?;
+    if !first.recoverable {
+        return Some(first.info);
+    }
+    let done = first.info.iterations;
+    let second = attempt(
+        pat,
+        pr,
+        st,
+        true,
+        work,
+        out,
+        observer,
+        done,
+        Some(first.info.status),
+    )?;
+    let mut info = if rank(second.info.status) < rank(first.info.status) {
+        second.info
+    } else {
+        first.info
+    };
+    info.iterations = done + second.info.iterations;
+    Some(info)
+}
+
+/// One run of the method from a fresh start, with the right-hand sides
+/// scaled to unit norm when `rhs_scaling` is set. Iteration records are
+/// numbered from `offset`. With `keep` set, the outputs already hold an
+/// answer of that status and are overwritten only by a better one.
+#[allow(clippy::too_many_lines, clippy::too_many_arguments)]
+fn attempt<F: Float, O: ConicObserver<F>>(
+    pat: &KktPattern<'_>,
+    pr: &Problem<'_, F>,
+    st: &Settings<F>,
+    rhs_scaling: bool,
+    work: &mut [F],
+    out: &mut SolutionMut<'_, F>,
+    observer: &mut O,
+    offset: usize,
+    keep: Option<Status>,
+) -> Option<Attempt<F>> {
     let dims = pat.dims;
     let (n, p, m) = (dims.n, dims.p, dims.m);
     let mt = p + m;
@@ -618,11 +713,12 @@ fn run<F: Float, O: ConicObserver<F>>(
         c: cscale,
     } = sc;
     let mut cscale = cscale;
-    if st.equilibrate_rhs {
+    let sigma = norm_inf(bh).max(one);
+    let rhs_large = sigma.is_finite() && sigma > one;
+    if rhs_scaling {
         // x = sigma x', s = sigma s' with |b', h'| = 1: exactly the scaling
         // D <- sigma D, E <- E / sigma, c <- c / sigma of the equilibration
-        let sigma = norm_inf(bh).max(one);
-        if sigma.is_finite() && sigma > one {
+        if rhs_large {
             let isigma = one / sigma;
             for v in bh.iter_mut() {
                 *v *= isigma;
@@ -818,7 +914,7 @@ fn run<F: Float, O: ConicObserver<F>>(
             false
         };
         observer.on_iteration(&IterationRecord {
-            iteration: iter,
+            iteration: offset + iter,
             primal_objective: pcost,
             dual_objective: dcost,
             gap_abs,
@@ -1013,8 +1109,19 @@ fn run<F: Float, O: ConicObserver<F>>(
     }
 
     // ---- unscale into the outputs -------------------------------------------------
+    let recoverable = !rhs_scaling
+        && rhs_large
+        && matches!(
+            status,
+            Status::AlmostSolved | Status::MaxIterations | Status::NumericalError
+        );
+    let write = keep.is_none_or(|k| rank(status) < rank(k));
+    if write && keep.is_some() {
+        out.clear();
+    }
     let itau = one / tau;
     match status {
+        _ if !write => {}
         Status::PrimalInfeasible => {
             // y, z scaled so that b'y + h'z = -1
             let bz = dot(bh, z) / cscale;
@@ -1059,15 +1166,18 @@ fn run<F: Float, O: ConicObserver<F>>(
             }
         }
     }
-    Some(Info {
-        status,
-        iterations,
-        objective: meas.pcost,
-        dual_objective: meas.dcost,
-        gap_abs: meas.gap_abs,
-        gap_rel: meas.gap_rel,
-        res_primal: meas.res_primal,
-        res_dual: meas.res_dual,
+    Some(Attempt {
+        info: Info {
+            status,
+            iterations,
+            objective: meas.pcost,
+            dual_objective: meas.dcost,
+            gap_abs: meas.gap_abs,
+            gap_rel: meas.gap_rel,
+            res_primal: meas.res_primal,
+            res_dual: meas.res_dual,
+        },
+        recoverable,
     })
 }
 
