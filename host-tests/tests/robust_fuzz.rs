@@ -355,7 +355,8 @@ fn check_json(text: &str) -> Result<String, TestCaseError> {
                 Ok(mut solver) => {
                     solver.settings.max_iter = JSON_SOLVE_MAX_ITER;
                     let info = solver.solve();
-                    prop_assert!(info.iterations <= JSON_SOLVE_MAX_ITER);
+                    // a run and at most one recovery run (Settings::equilibrate_rhs)
+                    prop_assert!(info.iterations <= 2 * JSON_SOLVE_MAX_ITER);
                     prop_assert!(info.status != Status::InvalidInput, "finite data rejected");
                     Ok(format!("read and solved ({})", info.status.as_str()))
                 }
@@ -481,7 +482,12 @@ macro_rules! conic_case {
         }
         let limit = solver.settings().max_iter;
         let info = solver.solve();
-        prop_assert!(info.iterations <= limit, "{} iterations", info.iterations);
+        // a run and at most one recovery run (Settings::equilibrate_rhs)
+        prop_assert!(
+            info.iterations <= 2 * limit,
+            "{} iterations",
+            info.iterations
+        );
         if finite {
             prop_assert!(info.status != Status::InvalidInput, "finite data rejected");
             if info.status.is_solved() {
