@@ -1150,8 +1150,8 @@ fn far_bound_1e10_is_not_solved_wrongly() {
 /// with an objective of 2.5e8 that gap fixes the step only to about 1 in
 /// scaled units (trust-region weight 2): measured 0.023 apart in states,
 /// controls and dilations, 1.5e5 in the virtual controls, which enter the
-/// cost linearly; Clarabel's own answers at the gaps 1e-8 and 1e-10 are 15
-/// apart. From the generated solver's first step the reference follows it
+/// cost linearly; Clarabel's own answers at the gaps 1e-8 and 1e-10 differ
+/// by up to 15. From the generated solver's first step the reference follows it
 /// to the same solution
 /// ([`scvx_absurd_guess_obstacle_avoidance_after_the_first_step`]).
 #[test]
