@@ -90,7 +90,7 @@ fn tight_tolerances_solve_with_the_bounds_eliminated() {
             "{name:14} {nb:5} bound rows  ours {:?} {:2} it  Clarabel {:?} {:2} it  gap {:.1e}",
             c.ours.info.status, c.ours.info.iterations, c.theirs.status, c.theirs.iterations, c.gap
         );
-        if c.ours.info.status != Status::Solved || !(c.gap <= 1e-9) {
+        if c.ours.info.status != Status::Solved || c.gap.is_nan() || c.gap > 1e-9 {
             failures.push(format!("{name}: {}", c.summary()));
         }
     }
