@@ -248,6 +248,7 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
     /// triangle ends with its diagonal, whose true value is in `diag_true`;
     /// column `j` only touches rows `r < j`, so `res[j]` is set from `b[j]`
     /// when column `j` is reached and later columns subtract from it.
+    #[inline(never)]
     fn residual(
         pat: &KktPattern<'_>,
         kval: &[F],
@@ -278,6 +279,7 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
 
     /// `res = b - K_true x` for two interleaved vectors (permuted ordering),
     /// in one sweep as [`Kkt::residual`].
+    #[inline(never)]
     fn residual_pair(
         pat: &KktPattern<'_>,
         kval: &[F],

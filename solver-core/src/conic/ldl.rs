@@ -286,6 +286,7 @@ fn factor_slices<'a, F>(
 }
 
 /// Solves `L D L' x = b` in place (permuted ordering).
+#[inline(never)]
 pub(crate) fn solve_in_place<F: Float>(pat: &KktPattern<'_>, lx: &[F], dinv: &[F], x: &mut [F]) {
     let nk = pat.dims.kkt_dim();
     let (Some((colptr, rowval, lxs)), Some(x), Some(dinv)) =
@@ -333,6 +334,7 @@ pub(crate) fn solve_in_place<F: Float>(pat: &KktPattern<'_>, lx: &[F], dinv: &[F
 /// Solves `L D L' X = B` in place for two right-hand sides stored
 /// interleaved (`xx[2i]` is the first, `xx[2i + 1]` the second), so every
 /// factor entry and index is loaded once for both.
+#[inline(never)]
 pub(crate) fn solve_pair_in_place<F: Float>(
     pat: &KktPattern<'_>,
     lx: &[F],
