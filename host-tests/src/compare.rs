@@ -57,9 +57,19 @@ pub struct Comparison {
 /// # Errors
 /// The analysis error when our solver rejects the problem structure.
 pub fn solve_both(problem: &SocpProblem) -> Result<Comparison, String> {
-    let settings = Settings::default();
-    let ours = solve_ours(problem, &settings)?;
-    let theirs = clarabel_ref::solve_with(problem, &settings);
+    solve_both_with(problem, &Settings::default())
+}
+
+/// Solves `problem` with both solvers at `settings`.
+///
+/// # Errors
+/// The analysis error when our solver rejects the problem structure.
+pub fn solve_both_with(
+    problem: &SocpProblem,
+    settings: &Settings<f64>,
+) -> Result<Comparison, String> {
+    let ours = solve_ours(problem, settings)?;
+    let theirs = clarabel_ref::solve_with(problem, settings);
     let residuals = Residuals::of(problem, &ours.x, &ours.y, &ours.z, &ours.s);
     let gap = relative_gap(ours.info.objective, theirs.objective);
     Ok(Comparison {
