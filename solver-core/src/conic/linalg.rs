@@ -54,6 +54,14 @@ pub(crate) fn axpy<F: Float>(a: F, x: &[F], y: &mut [F]) {
     }
 }
 
+/// `y = x + a v`, in one pass (the values of a copy and an [`axpy`]).
+#[inline]
+pub(crate) fn sum_scaled<F: Float>(x: &[F], a: F, v: &[F], y: &mut [F]) {
+    for ((yi, xi), vi) in y.iter_mut().zip(x).zip(v) {
+        *yi = *xi + a * *vi;
+    }
+}
+
 /// `y = x`.
 #[inline]
 pub(crate) fn copy<F: Float>(x: &[F], y: &mut [F]) {

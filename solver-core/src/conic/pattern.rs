@@ -128,8 +128,9 @@ impl ConicDims {
         let mt = self.p + self.m;
         let nk = self.kkt_dim();
         let nn = self.natural_dim();
-        // iterate, step, constant-rhs solution, residuals and scratch
-        let vectors = 6 * n + 10 * mt + 4 * nn;
+        // iterate, step, residuals and scratch; the right-hand sides and
+        // solutions of the Newton systems
+        let vectors = 5 * n + 9 * mt + 4 * nn;
         // scaled data copies
         let data = self.nnz_p + self.nnz_a + self.nnz_g + n + mt;
         // equilibration scalings and scratch

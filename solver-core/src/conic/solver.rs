@@ -5,7 +5,7 @@ use super::equilibrate::{Scaled, Structure, equilibrate};
 use super::kkt::{Kkt, Refine};
 use super::linalg::{
     all_finite, axpy, copy, csc_gatxpy, csc_gaxpy, dot, fill, norm_inf, norm_inf_scaled,
-    norm_inf_unscaled, scale_into, sym_gaxpy,
+    norm_inf_unscaled, scale_into, sum_scaled, sym_gaxpy,
 };
 use super::pattern::{CscRef, KktPattern, NO_PARENT, PatternError};
 use super::settings::Settings;
@@ -608,7 +608,6 @@ fn attempt<F: Float, O: ConicObserver<F>>(
     let mut rest = work;
     let x = take(&mut rest, n)?;
     let dx = take(&mut rest, n)?;
-    let x1 = take(&mut rest, n)?;
     let rx = take(&mut rest, n)?;
     let px = take(&mut rest, n)?;
     let xt = take(&mut rest, n)?;
@@ -616,7 +615,6 @@ fn attempt<F: Float, O: ConicObserver<F>>(
     let s = take(&mut rest, mt)?;
     let dz = take(&mut rest, mt)?;
     let ds = take(&mut rest, mt)?;
-    let z1 = take(&mut rest, mt)?;
     let rz = take(&mut rest, mt)?;
     let zt1 = take(&mut rest, mt)?;
     let zt2 = take(&mut rest, mt)?;
@@ -823,6 +821,13 @@ fn attempt<F: Float, O: ConicObserver<F>>(
     let mut tau = one;
     let mut kappa = one;
 
+    // constant right-hand side [-q; b], solved together with each affine step
+    for (r, q) in rhs2.iter_mut().zip(qs) {
+        *r = -*q;
+    }
+    copy(bh, rhs2.get_mut(n..)?);
+    let rhs2: &[F] = rhs2;
+
     let degree = F::from_usize(cones.degree() + 1);
     let mut status = Status::MaxIterations;
     let iterations;
@@ -837,9 +842,9 @@ fn attempt<F: Float, O: ConicObserver<F>>(
         let xpx = dot(x, px);
         fill(xt, zero);
         atmul(z, xt);
-        copy(px, rx);
-        axpy(one, xt, rx);
-        axpy(tau, qs, rx);
+        for (((r, a), b), q) in rx.iter_mut().zip(px.iter()).zip(xt.iter()).zip(qs) {
+            *r = *a + *b + tau * *q;
+        }
         fill(rz, zero);
         amul(x, rz);
         axpy(one, s, rz);
@@ -874,8 +879,7 @@ fn attempt<F: Float, O: ConicObserver<F>>(
             (zero, zero)
         };
         let (qx_n, dinf) = if xn > zero {
-            copy(rz, zt3);
-            axpy(tau, bh, zt3);
+            sum_scaled(rz, tau, bh, zt3);
             let axs = unscaled(zt3, esc);
             (qx / cscale / xn, (pxr / cscale).max(axs) / xn)
         } else {
@@ -950,12 +954,6 @@ fn attempt<F: Float, O: ConicObserver<F>>(
             break;
         }
 
-        // constant right-hand side [-q; b], solved together with the affine step
-        for (r, q) in rhs2.iter_mut().zip(qs) {
-            *r = -*q;
-        }
-        copy(bh, rhs2.get_mut(n..)?);
-
         // affine complementarity target: lambda o lambda, tau kappa
         {
             let dc = dcomp.get_mut(p..)?;
@@ -965,6 +963,8 @@ fn attempt<F: Float, O: ConicObserver<F>>(
         let mut sigma = zero;
         let mut alpha = zero;
         let mut tau_den = zero;
+        // the solution for the constant right-hand side
+        let (mut x1, mut z1): (&[F], &[F]) = (&[], &[]);
         for phase in 0..2 {
             let eta_step = if phase == 0 { one } else { one - sigma };
             // zt1 = lambda \ d_s ; zt2 = W zt1 (= d~_s)
@@ -986,8 +986,7 @@ fn attempt<F: Float, O: ConicObserver<F>>(
             }
             if phase == 0 {
                 kkt.solve_pair(rhs, rhs2, sol, sol2, &refine);
-                copy(sol2.get(..n)?, x1);
-                copy(sol2.get(n..)?, z1);
+                (x1, z1) = sol2.split_at_checked(n)?;
                 let terms = [
                     kappa / tau,
                     -dot(qs, x1),
@@ -1023,10 +1022,8 @@ fn attempt<F: Float, O: ConicObserver<F>>(
                 + dot(bh, z2)
                 + (dot(px, x2) + dot(px, x2)) / tau)
                 / tau_den;
-            copy(x2, dx);
-            axpy(dtau, x1, dx);
-            copy(z2, dz);
-            axpy(dtau, z1, dz);
+            sum_scaled(x2, dtau, x1, dx);
+            sum_scaled(z2, dtau, z1, dz);
             // ds = -W (lambda \ d_s + W dz) on the conic rows, 0 on equality rows
             fill(ds.get_mut(..p)?, zero);
             {
