@@ -12,7 +12,9 @@
 use crate::problem::emit::{dynamics_parts, has_variational_product, jacobian};
 use crate::problem::lower::Model;
 use crate::problem::spec::{Class as SClass, FinalTime, Form as SForm, Norm, Place};
-use crate::socp::{Csc, KktAnalysis, Ordering, SocpProblem, analyze_with, index_array};
+use crate::socp::{
+    AnalysisOptions, Csc, KktAnalysis, Ordering, SocpProblem, analyze_with_options, index_array,
+};
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 use solver_core::scvx::{
@@ -312,11 +314,36 @@ pub struct ScvxStructure {
 }
 
 impl ScvxStructure {
-    /// Builds and analyzes the subproblem structure of a lowered model.
+    /// Builds and analyzes the subproblem structure of a lowered model,
+    /// every row of the KKT system kept.
+    ///
+    /// With the bound rows eliminated ([`ScvxStructure::from_model_with`])
+    /// every cold start takes the same iterations to the same objective, but
+    /// the subproblem solutions differ within the conic tolerance, and a
+    /// path that amplifies such differences ends elsewhere: three_link_arm
+    /// from a guess 1e3 outside its bounds (first step 4e7) agrees to 5e-9
+    /// after four iterations, separates by iteration 15 and stops at its
+    /// iteration limit in a locally infeasible point (every joint of the
+    /// final node at a limit, the `reach` buffer 2.2) where the kept rows
+    /// converge.
     ///
     /// # Errors
     /// A message for unsupported constraints or an invalid structure.
     pub fn from_model(model: &Model) -> Result<Self, String> {
+        Self::from_model_with(
+            model,
+            &AnalysisOptions {
+                ordering: Ordering::Amd,
+                eliminate_bounds: false,
+            },
+        )
+    }
+
+    /// As [`ScvxStructure::from_model`] with the given KKT analysis options.
+    ///
+    /// # Errors
+    /// As [`ScvxStructure::from_model`].
+    pub fn from_model_with(model: &Model, options: &AnalysisOptions) -> Result<Self, String> {
         let layout = OwnedLayout::from_model(model)?;
         let (dims, rec, valid) = layout.with_layout(|lay| {
             let mut rec = Recorder::default();
@@ -347,11 +374,7 @@ impl ScvxStructure {
             g,
             h: vec![0.0; dims.m],
         };
-        // every row kept: with the bound rows eliminated, three_link_arm
-        // from a guess 1e3 outside its bounds (a first subproblem with a
-        // step of 4e7) takes another path and stops at its iteration limit
-        // where the reference converges
-        let analysis = analyze_with(&socp, &Ordering::Amd).map_err(|e| e.to_string())?;
+        let analysis = analyze_with_options(&socp, options).map_err(|e| e.to_string())?;
         Ok(ScvxStructure {
             layout,
             dims,
