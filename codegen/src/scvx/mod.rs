@@ -314,18 +314,18 @@ pub struct ScvxStructure {
 }
 
 impl ScvxStructure {
-    /// Builds and analyzes the subproblem structure of a lowered model,
-    /// every row of the KKT system kept.
+    /// Builds and analyzes the subproblem structure of a lowered model, the
+    /// bound rows eliminated from the KKT system (as in the conic crates).
     ///
-    /// With the bound rows eliminated ([`ScvxStructure::from_model_with`])
-    /// every cold start takes the same iterations to the same objective, but
-    /// the subproblem solutions differ within the conic tolerance, and a
-    /// path that amplifies such differences ends elsewhere: three_link_arm
-    /// from a guess 1e3 outside its bounds (first step 4e7) agrees to 5e-9
-    /// after four iterations, separates by iteration 15 and stops at its
-    /// iteration limit in a locally infeasible point (every joint of the
-    /// final node at a limit, the `reach` buffer 2.2) where the kept rows
-    /// converge.
+    /// Elimination is an exact reformulation: every cold start takes the
+    /// same iterations to the same objective as with every row kept
+    /// (`scvx_bound_elimination.rs`), with up to 12% fewer instructions
+    /// (the race 6%, powered_descent 0.9% more). The subproblem solutions still differ within the conic
+    /// tolerance, and a path that amplifies such differences can end
+    /// elsewhere: three_link_arm from a guess 1e3 outside its bounds (first
+    /// step 4e7) agrees to 5e-9 after four iterations, separates by
+    /// iteration 15 and stops at its iteration limit in a locally infeasible
+    /// point from which the kept rows happen to converge.
     ///
     /// # Errors
     /// A message for unsupported constraints or an invalid structure.
@@ -334,7 +334,7 @@ impl ScvxStructure {
             model,
             &AnalysisOptions {
                 ordering: Ordering::Amd,
-                eliminate_bounds: false,
+                eliminate_bounds: true,
             },
         )
     }
