@@ -216,3 +216,40 @@ fn subproblem_tolerance_is_a_positive_number() {
         "`subproblem_tolerance` must be a positive number"
     );
 }
+
+#[test]
+fn endgame_settings_parse_and_default_to_no_endgame() {
+    let dynamics = "dynamics { d/dt p = v; d/dt v = a; }\n";
+    let spec = parse_str(&format!("{BASE}{dynamics}"), "demo.traj").expect("valid file");
+    assert_eq!(spec.settings.endgame_step, 0.0, "no end-game by default");
+    assert_eq!(spec.settings.endgame_tolerance, None);
+    assert!(!spec.settings.endgame_refine);
+    let ok = BASE.replace(
+        "settings { nodes: 5 }",
+        "settings { nodes: 5, endgame_step: 0.01, endgame_tolerance: 1e-10, endgame_refine: true }",
+    );
+    let spec = parse_str(&format!("{ok}{dynamics}"), "demo.traj").expect("valid file");
+    assert_eq!(spec.settings.endgame_step, 0.01);
+    assert_eq!(spec.settings.endgame_tolerance, Some(1e-10));
+    assert!(spec.settings.endgame_refine);
+    for (setting, message) in [
+        (
+            "endgame_step: -1",
+            "`endgame_step` must be a positive number",
+        ),
+        (
+            "endgame_tolerance: 0",
+            "`endgame_tolerance` must be a positive number",
+        ),
+        ("endgame_refine: 2", "expected `true` or `false`"),
+    ] {
+        let bad = BASE.replace(
+            "settings { nodes: 5 }",
+            &format!("settings {{ nodes: 5, {setting} }}"),
+        );
+        let err = parse_str(&format!("{bad}{dynamics}"), "demo.traj").expect_err(setting);
+        let d = &err.diagnostics.0[0];
+        assert_eq!(d.line_col().0, 2, "{setting}");
+        assert_eq!(d.message, message, "{setting}");
+    }
+}

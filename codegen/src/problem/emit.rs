@@ -1252,6 +1252,9 @@ pub fn model_tokens_with(model: &Model, real: Real) -> TokenStream {
     };
     let refinement = optional(st.refinement_tolerance);
     let subproblem = optional(st.subproblem_tolerance);
+    let endgame_tol = optional(st.endgame_tolerance);
+    let endgame_step = lit(st.endgame_step);
+    let endgame_refine = st.endgame_refine;
     let name_doc = format!(
         " Model of `{}`: {} states, {} controls, {} nodes.",
         model.name, model.nx, model.nu, model.settings.nodes
@@ -1341,6 +1344,14 @@ pub fn model_tokens_with(model: &Model, real: Real) -> TokenStream {
             /// Gap and feasibility tolerance of the conic subproblems
             /// (`None`: the conic solver's default).
             pub subproblem_tolerance: Option<Real>,
+            /// End-game threshold on the trust-region step (zero: no
+            /// end-game).
+            pub endgame_step: Real,
+            /// Gap and feasibility tolerance of the end-game subproblems
+            /// (`None`: `subproblem_tolerance`).
+            pub endgame_tolerance: Option<Real>,
+            /// End-game subproblems linearized with twice the RK4 substeps.
+            pub endgame_refine: bool,
         }
 
         /// Settings of this model.
@@ -1352,6 +1363,8 @@ pub fn model_tokens_with(model: &Model, real: Real) -> TokenStream {
             equilibration: #equilibration, refinement: #refinement_on,
             refinement_tolerance: #refinement,
             subproblem_tolerance: #subproblem,
+            endgame_step: #endgame_step, endgame_tolerance: #endgame_tol,
+            endgame_refine: #endgame_refine,
         };
 
         /// Final time.

@@ -133,6 +133,19 @@ pub struct Settings {
     /// Gap and feasibility tolerance of the conic subproblems (setting
     /// `subproblem_tolerance`; `None`: the conic solver's default, 1e-8).
     pub subproblem_tolerance: Option<f64>,
+    /// End-game threshold on the trust-region step (setting
+    /// `endgame_step`, same units as `tol_trust_region`; zero, the
+    /// default: no end-game): the subproblem after a step at most this
+    /// large is solved to `endgame_tolerance` and, with `endgame_refine`,
+    /// built on the integration with twice the RK4 substeps, so only the
+    /// last subproblems pay for the accuracy of the returned iterate.
+    pub endgame_step: f64,
+    /// Gap and feasibility tolerance of the end-game subproblems (setting
+    /// `endgame_tolerance`; `None`: `subproblem_tolerance`).
+    pub endgame_tolerance: Option<f64>,
+    /// End-game subproblems linearized with twice the RK4 substeps
+    /// (setting `endgame_refine: true`).
+    pub endgame_refine: bool,
 }
 
 impl Default for Settings {
@@ -158,6 +171,9 @@ impl Default for Settings {
             refinement: true,
             refinement_tolerance: None,
             subproblem_tolerance: None,
+            endgame_step: 0.0,
+            endgame_tolerance: None,
+            endgame_refine: false,
         }
     }
 }
@@ -1625,7 +1641,10 @@ fn settings(c: &mut Checker, fields: &[Field]) {
             }
             continue;
         }
-        if key == "bounds_ctcs" || key == "equilibration" || key == "refinement" {
+        if matches!(
+            key.as_str(),
+            "bounds_ctcs" | "equilibration" | "refinement" | "endgame_refine"
+        ) {
             let flag = match word(&f.value).as_deref() {
                 Some("true") => true,
                 Some("false") => false,
@@ -1637,6 +1656,7 @@ fn settings(c: &mut Checker, fields: &[Field]) {
             match key.as_str() {
                 "bounds_ctcs" => c.settings.bounds_ctcs = flag,
                 "equilibration" => c.settings.equilibration = flag,
+                "endgame_refine" => c.settings.endgame_refine = flag,
                 _ => c.settings.refinement = flag,
             }
             continue;
@@ -1671,6 +1691,8 @@ fn settings(c: &mut Checker, fields: &[Field]) {
             "ctcs_tolerance" => positive.then(|| s.ctcs_tolerance = v).is_some(),
             "refinement_tolerance" => positive.then(|| s.refinement_tolerance = Some(v)).is_some(),
             "subproblem_tolerance" => positive.then(|| s.subproblem_tolerance = Some(v)).is_some(),
+            "endgame_step" => positive.then(|| s.endgame_step = v).is_some(),
+            "endgame_tolerance" => positive.then(|| s.endgame_tolerance = Some(v)).is_some(),
             "trust_region_factor" => (v > 1.0 && v.is_finite())
                 .then(|| s.trust_region_factor = v)
                 .is_some(),

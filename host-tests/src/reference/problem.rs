@@ -137,6 +137,13 @@ pub struct Settings {
     pub integrator_rtol: f64,
     /// Absolute tolerance of the adaptive integrator.
     pub integrator_atol: f64,
+    /// End-game threshold on the trust-region step (zero: none); with
+    /// fixed-step RK4 and `endgame_refine` the subproblem after a step at
+    /// most this large is built on twice the substeps (the subproblems are
+    /// always solved to the tight tolerances of `clarabel_settings`).
+    pub endgame_step: f64,
+    /// End-game subproblems linearized with twice the RK4 substeps.
+    pub endgame_refine: bool,
 }
 
 /// Tolerance on the scaled nonlinear defect of a converged trajectory; the
@@ -253,6 +260,8 @@ impl Problem {
             max_weight_scaling: s.max_weight_scaling,
             integrator_rtol: 1e-10,
             integrator_atol: 1e-12,
+            endgame_step: s.endgame_step,
+            endgame_refine: s.endgame_refine,
         };
         let mut constraints = Vec::new();
         for c in &model.constraints {

@@ -22,7 +22,10 @@
 //!   the same test must also hold on the integration with twice the
 //!   substeps, and when it does not, the loop goes on with the doubled
 //!   substeps (up to [`MAX_SUBSTEP_FACTOR`] times the initial ones);
-//!   otherwise the best-merit iterate is returned.
+//!   otherwise the best-merit iterate is returned;
+//! * end-game: with fixed-step RK4 and `endgame_refine`, the subproblem
+//!   after a step at most `endgame_step` is built on the integration with
+//!   twice the substeps (the convergence test evaluates both).
 
 use std::time::{Duration, Instant};
 
@@ -1078,8 +1081,19 @@ pub fn solve(pb: &Problem, start: Option<Trajectory>) -> Solution {
             && inf.ctcs_excess <= 0.0
             && inf.violation <= st.tol_virtual_buffer
     };
+    // the last step was below the end-game threshold
+    let mut endgame = false;
     for it in 1..=st.max_iterations + 1 {
-        let Ok(mut lin) = linearize_with(pb, integrator, &r) else {
+        // the integration the subproblem is built on
+        let refine = endgame && st.endgame_refine;
+        let level = |integrator: Integrator| match integrator {
+            Integrator::Rk4 { substeps } if refine => Integrator::Rk4 {
+                substeps: substeps * 2,
+            },
+            other => other,
+        };
+        let used = level(integrator);
+        let Ok(mut lin) = linearize_with(pb, used, &r) else {
             status = Status::EvaluationFailure;
             break;
         };
@@ -1089,22 +1103,34 @@ pub fn solve(pb: &Problem, start: Option<Trajectory>) -> Solution {
                 status = Status::Converged;
                 break;
             };
+            // the other integration of the pair (substeps, twice them)
             let fine = Integrator::Rk4 {
                 substeps: substeps * 2,
             };
-            let Ok(fine_lin) = linearize_with(pb, fine, &r) else {
+            let other = if used == integrator { fine } else { integrator };
+            let Ok(other_lin) = linearize_with(pb, other, &r) else {
                 status = Status::EvaluationFailure;
                 break;
             };
-            let fine_inf = infeasibility(pb, &fine_lin, &r);
-            if accepted(&fine_inf) {
+            let other_inf = infeasibility(pb, &other_lin, &r);
+            if accepted(&other_inf) {
                 status = Status::Converged;
                 break;
             }
             if substeps * 2 <= max_substeps {
                 integrator = fine;
-                lin = fine_lin;
-                inf = fine_inf;
+            }
+            let want = level(integrator);
+            if want == other {
+                lin = other_lin;
+                inf = other_inf;
+            } else if want != used {
+                let Ok(l) = linearize_with(pb, want, &r) else {
+                    status = Status::EvaluationFailure;
+                    break;
+                };
+                inf = infeasibility(pb, &l, &r);
+                lin = l;
             }
         }
         // only the CTCS increments keep a small step from converging: the
@@ -1190,6 +1216,7 @@ pub fn solve(pb: &Problem, start: Option<Trajectory>) -> Solution {
         pending = dz <= st.tol_trust_region
             && vc <= st.tol_virtual_control
             && vb <= st.tol_virtual_buffer;
+        endgame = dz <= st.endgame_step;
     }
     if status != Status::Converged
         && let Some((_, b)) = best

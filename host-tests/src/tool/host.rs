@@ -92,6 +92,19 @@ impl HostState {
 /// The SCvx settings a generated crate derives from the description.
 pub fn settings_of(model: &Lowered) -> Settings<f64> {
     let s = &model.settings;
+    let c = solver_core::conic::Settings {
+        equilibrate_enable: s.equilibration,
+        iterative_refinement_enable: s.refinement,
+        ..solver_core::conic::Settings::default()
+    };
+    let c = match s.refinement_tolerance {
+        Some(t) => c.with_refinement_tolerance(t),
+        None => c,
+    };
+    let conic = match s.subproblem_tolerance {
+        Some(t) => c.with_tolerance(t),
+        None => c,
+    };
     Settings {
         hold: match s.discretization {
             codegen::problem::spec::Hold::Foh => Hold::Foh,
@@ -111,21 +124,13 @@ pub fn settings_of(model: &Lowered) -> Settings<f64> {
         trust_region_factor: s.trust_region_factor,
         max_weight_scaling: s.max_weight_scaling,
         adaptive: true,
-        conic: {
-            let c = solver_core::conic::Settings {
-                equilibrate_enable: s.equilibration,
-                iterative_refinement_enable: s.refinement,
-                ..solver_core::conic::Settings::default()
-            };
-            let c = match s.refinement_tolerance {
-                Some(t) => c.with_refinement_tolerance(t),
-                None => c,
-            };
-            match s.subproblem_tolerance {
-                Some(t) => c.with_tolerance(t),
-                None => c,
-            }
+        conic,
+        endgame_step: s.endgame_step,
+        endgame_conic: match s.endgame_tolerance {
+            Some(t) => c.with_tolerance(t),
+            None => conic,
         },
+        endgame_refine: s.endgame_refine,
     }
 }
 

@@ -34,6 +34,12 @@
 //!
 //! The trust-region weight adapts to the ratio of the actual to the
 //! predicted decrease of the penalized merit function.
+//!
+//! Accuracy matters for the returned iterate only: after a step below
+//! [`Settings::endgame_step`] the next subproblem is solved to the
+//! end-game's conic tolerances and, optionally, on the integration with
+//! twice the substeps (an inexact end-game); the iterations far from
+//! convergence keep the cheaper settings.
 
 pub mod layout;
 mod solve;
@@ -109,6 +115,19 @@ pub struct Settings<F> {
     pub adaptive: bool,
     /// Settings of the conic subproblem solver.
     pub conic: conic::Settings<F>,
+    /// End-game threshold on the trust-region step (sum of squares of the
+    /// scaled step; zero: no end-game): the subproblem after a step at most
+    /// this large is solved with [`Settings::endgame_conic`] and, with
+    /// [`Settings::endgame_refine`], built on the integration with twice
+    /// the substeps, so the returned iterate gets the accuracy without the
+    /// iterations far from convergence paying for it.
+    pub endgame_step: F,
+    /// Settings of the conic subproblem solver in the end-game.
+    pub endgame_conic: conic::Settings<F>,
+    /// Linearize the end-game subproblems with twice the RK4 substeps
+    /// (the convergence test still evaluates both the substeps and twice
+    /// them).
+    pub endgame_refine: bool,
 }
 
 /// How an SCvx solve ended. Each variant says what the trajectory holds.

@@ -377,6 +377,7 @@ fn settings_ok<F: Float>(s: &Settings<F>) -> bool {
         s.tol_virtual_buffer,
         s.tol_defect,
         s.ctcs_tolerance,
+        s.endgame_step,
     ];
     pos.iter().all(|v| v.is_finite() && *v > F::ZERO)
         && nonneg.iter().all(|v| v.is_finite() && !(*v < F::ZERO))
@@ -769,7 +770,6 @@ pub fn solve<F: Float, M: Model<F>, O: Observer<F>>(
     let mut last_vc_max = F::ZERO;
     let mut status = Status::IterationLimit;
     let mut iterations = 0;
-    let conic_settings = settings.conic;
     let mut checked = None;
 
     // the RK4 substeps of the linearization: the setting, doubled each time
@@ -782,37 +782,62 @@ pub fn solve<F: Float, M: Model<F>, O: Observer<F>>(
     // a subproblem met the step, virtual-control and buffer tolerances; the
     // next linearization confirms the nonlinear defects of its solution
     let mut pending = false;
+    // the last step was below the end-game threshold
+    let mut endgame = false;
     for it in 1..=settings.max_iterations.saturating_add(1) {
         observer.on_phase(Phase::Discretize);
-        if !linearize(lay, model, settings, substeps, &st, x, u, s, &mut p) {
+        // the substeps the subproblem is built on
+        let refine = endgame && settings.endgame_refine;
+        let level = |substeps: usize| {
+            if refine {
+                substeps.saturating_mul(2)
+            } else {
+                substeps
+            }
+        };
+        let mut used = level(substeps);
+        if !linearize(lay, model, settings, used, &st, x, u, s, &mut p) {
             status = Status::EvaluationFailure;
             break;
         }
         let eps = settings.ctcs_tolerance;
         let mut inf = infeasibility(lay, &st, x, &p, eps, settings.tol_defect);
         if pending && accepted(&inf) {
-            // step doubling: the same test on the integration with twice the
-            // substeps, whose difference estimates the RK4 error
+            // step doubling: the same test on the other integration of the
+            // pair (substeps, twice them), whose difference estimates the
+            // RK4 error
             let fine = substeps.saturating_mul(2);
-            if !linearize(lay, model, settings, fine, &st, x, u, s, &mut p) {
+            let other = if used == substeps { fine } else { substeps };
+            if !linearize(lay, model, settings, other, &st, x, u, s, &mut p) {
                 status = Status::EvaluationFailure;
                 break;
             }
-            let fine_inf = infeasibility(lay, &st, x, &p, eps, settings.tol_defect);
-            if accepted(&fine_inf) {
+            let other_inf = infeasibility(lay, &st, x, &p, eps, settings.tol_defect);
+            if accepted(&other_inf) {
                 observer.on_phase(Phase::Done);
                 status = Status::Converged;
                 break;
             }
             if fine <= max_substeps {
-                // too coarse: go on with the finer linearization
+                // too coarse: go on with the finer integration
                 substeps = fine;
-                inf = fine_inf;
-            } else if !linearize(lay, model, settings, substeps, &st, x, u, s, &mut p) {
-                status = Status::EvaluationFailure;
-                break;
+            }
+            used = level(substeps);
+            if used == other {
+                inf = other_inf;
+            } else {
+                if !linearize(lay, model, settings, used, &st, x, u, s, &mut p) {
+                    status = Status::EvaluationFailure;
+                    break;
+                }
+                inf = infeasibility(lay, &st, x, &p, eps, settings.tol_defect);
             }
         }
+        let conic_settings = if endgame {
+            settings.endgame_conic
+        } else {
+            settings.conic
+        };
         // only the CTCS increments keep a small step from converging: what
         // is left of them is the linearization error of the last step, with
         // the objective pulling the next one onto the constraint again; the
@@ -1007,7 +1032,7 @@ pub fn solve<F: Float, M: Model<F>, O: Observer<F>>(
             iteration: it,
             weight,
             cost_weight,
-            substeps,
+            substeps: used,
             x,
             u,
             s,
@@ -1089,6 +1114,7 @@ pub fn solve<F: Float, M: Model<F>, O: Observer<F>>(
         pending = step <= settings.tol_trust_region
             && vc <= settings.tol_virtual_control
             && vb <= settings.tol_virtual_buffer;
+        endgame = step <= settings.endgame_step;
     }
     if status != Status::Converged {
         copy(x, p.xbest);
