@@ -577,6 +577,7 @@ const SINGLE: bool = core::mem::size_of::<Real>() == 4;
 /// The settings of the model description as SCvx settings.
 pub fn default_settings() -> scvx::Settings<Real> {
     let s = model::SETTINGS;
+    let (conic, endgame_conic) = conic_settings(&s);
     scvx::Settings {
         hold: match s.discretization {
             model::Hold::Foh => scvx::Hold::Foh,
@@ -600,35 +601,58 @@ pub fn default_settings() -> scvx::Settings<Real> {
         trust_region_factor: s.trust_region_factor,
         max_weight_scaling: s.max_weight_scaling,
         adaptive: true,
-        conic: if SINGLE {
-            let c = ::solver_core::conic::Settings {
-                equilibrate_rhs: false,
-                equilibrate_enable: s.equilibration,
-                ..::solver_core::conic::Settings::single_precision()
-            };
-            let c = match s.refinement_tolerance {
-                Some(t) => c.with_refinement_tolerance(t.max(c.iterative_refinement_reltol)),
-                None => c,
-            };
-            match s.subproblem_tolerance {
-                Some(t) => c.with_tolerance(t.max(c.tol_gap_abs).max(c.tol_feas)),
-                None => c,
-            }
-        } else {
-            let c = ::solver_core::conic::Settings {
-                equilibrate_enable: s.equilibration,
-                iterative_refinement_enable: s.refinement,
-                ..::solver_core::conic::Settings::default()
-            };
-            let c = match s.refinement_tolerance {
-                Some(t) => c.with_refinement_tolerance(t),
-                None => c,
-            };
-            match s.subproblem_tolerance {
-                Some(t) => c.with_tolerance(t),
-                None => c,
-            }
-        },
+        conic,
+        endgame_step: s.endgame_step,
+        endgame_conic,
+        endgame_refine: s.endgame_refine,
+    }
+}
+/// The conic settings of the subproblems and of the end-game ones.
+fn conic_settings(
+    s: &model::Settings,
+) -> (
+    ::solver_core::conic::Settings<Real>,
+    ::solver_core::conic::Settings<Real>,
+) {
+    if SINGLE {
+        let c = ::solver_core::conic::Settings {
+            equilibrate_rhs: false,
+            equilibrate_enable: s.equilibration,
+            ..::solver_core::conic::Settings::single_precision()
+        };
+        let c = match s.refinement_tolerance {
+            Some(t) => c.with_refinement_tolerance(t.max(c.iterative_refinement_reltol)),
+            None => c,
+        };
+        let floor = c.tol_gap_abs.max(c.tol_feas);
+        let main = match s.subproblem_tolerance {
+            Some(t) => c.with_tolerance(t.max(floor)),
+            None => c,
+        };
+        let endgame = match s.endgame_tolerance {
+            Some(t) => c.with_tolerance(t.max(floor)),
+            None => main,
+        };
+        (main, endgame)
+    } else {
+        let c = ::solver_core::conic::Settings {
+            equilibrate_enable: s.equilibration,
+            iterative_refinement_enable: s.refinement,
+            ..::solver_core::conic::Settings::default()
+        };
+        let c = match s.refinement_tolerance {
+            Some(t) => c.with_refinement_tolerance(t),
+            None => c,
+        };
+        let main = match s.subproblem_tolerance {
+            Some(t) => c.with_tolerance(t),
+            None => c,
+        };
+        let endgame = match s.endgame_tolerance {
+            Some(t) => c.with_tolerance(t),
+            None => main,
+        };
+        (main, endgame)
     }
 }
 /// The SCvx solver with all of its storage ([`SOLVER_BYTES`] bytes;

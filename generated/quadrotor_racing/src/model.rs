@@ -106,6 +106,14 @@ pub struct Settings {
     /// Gap and feasibility tolerance of the conic subproblems
     /// (`None`: the conic solver's default).
     pub subproblem_tolerance: Option<Real>,
+    /// End-game threshold on the trust-region step (zero: no
+    /// end-game).
+    pub endgame_step: Real,
+    /// Gap and feasibility tolerance of the end-game subproblems
+    /// (`None`: `subproblem_tolerance`).
+    pub endgame_tolerance: Option<Real>,
+    /// End-game subproblems linearized with twice the RK4 substeps.
+    pub endgame_refine: bool,
 }
 /// Settings of this model.
 pub const SETTINGS: Settings = Settings {
@@ -126,6 +134,9 @@ pub const SETTINGS: Settings = Settings {
     refinement: false,
     refinement_tolerance: None,
     subproblem_tolerance: None,
+    endgame_step: 0.0,
+    endgame_tolerance: None,
+    endgame_refine: false,
 };
 /// Final time.
 #[derive(Clone, Copy, Debug, PartialEq)]
