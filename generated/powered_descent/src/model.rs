@@ -114,8 +114,8 @@ pub const SETTINGS: Settings = Settings {
     refinement: true,
     refinement_tolerance: None,
     subproblem_tolerance: None,
-    endgame_step: 0.0,
-    endgame_tolerance: None,
+    endgame_step: 0.0001,
+    endgame_tolerance: Some(1e-10),
     endgame_refine: false,
 };
 /// Final time.
