@@ -897,7 +897,7 @@ fn conic_settings(
     ::solver_core::conic::Settings<Real>,
     ::solver_core::conic::Settings<Real>,
 ) {
-    if SINGLE {
+    let (c, floor) = if SINGLE {
         let c = ::solver_core::conic::Settings {
             equilibrate_rhs: false,
             equilibrate_enable: s.equilibration,
@@ -907,16 +907,7 @@ fn conic_settings(
             Some(t) => c.with_refinement_tolerance(t.max(c.iterative_refinement_reltol)),
             None => c,
         };
-        let floor = c.tol_gap_abs.max(c.tol_feas);
-        let main = match s.subproblem_tolerance {
-            Some(t) => c.with_tolerance(t.max(floor)),
-            None => c,
-        };
-        let endgame = match s.endgame_tolerance {
-            Some(t) => c.with_tolerance(t.max(floor)),
-            None => main,
-        };
-        (main, endgame)
+        (c, c.tol_gap_abs.max(c.tol_feas))
     } else {
         let c = ::solver_core::conic::Settings {
             equilibrate_enable: s.equilibration,
@@ -927,16 +918,14 @@ fn conic_settings(
             Some(t) => c.with_refinement_tolerance(t),
             None => c,
         };
-        let main = match s.subproblem_tolerance {
-            Some(t) => c.with_tolerance(t),
-            None => c,
-        };
-        let endgame = match s.endgame_tolerance {
-            Some(t) => c.with_tolerance(t),
-            None => main,
-        };
-        (main, endgame)
-    }
+        (c, 0.0)
+    };
+    let tolerance = |t: Option<Real>, otherwise| match t {
+        Some(t) => c.with_tolerance(t.max(floor)),
+        None => otherwise,
+    };
+    let main = tolerance(s.subproblem_tolerance, c);
+    (main, tolerance(s.endgame_tolerance, main))
 }
 /// The SCvx solver with all of its storage ([`SOLVER_BYTES`] bytes;
 /// place it in a `static` or on the heap on a small stack).

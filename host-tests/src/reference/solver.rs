@@ -1216,7 +1216,7 @@ pub fn solve(pb: &Problem, start: Option<Trajectory>) -> Solution {
         pending = dz <= st.tol_trust_region
             && vc <= st.tol_virtual_control
             && vb <= st.tol_virtual_buffer;
-        endgame = dz <= st.endgame_step;
+        endgame = st.endgame_step > 0.0 && dz <= st.endgame_step;
     }
     if status != Status::Converged
         && let Some((_, b)) = best

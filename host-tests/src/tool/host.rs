@@ -101,10 +101,8 @@ pub fn settings_of(model: &Lowered) -> Settings<f64> {
         Some(t) => c.with_refinement_tolerance(t),
         None => c,
     };
-    let conic = match s.subproblem_tolerance {
-        Some(t) => c.with_tolerance(t),
-        None => c,
-    };
+    let tolerance = |t: Option<f64>, otherwise| t.map_or(otherwise, |t| c.with_tolerance(t));
+    let conic = tolerance(s.subproblem_tolerance, c);
     Settings {
         hold: match s.discretization {
             codegen::problem::spec::Hold::Foh => Hold::Foh,
@@ -126,10 +124,7 @@ pub fn settings_of(model: &Lowered) -> Settings<f64> {
         adaptive: true,
         conic,
         endgame_step: s.endgame_step,
-        endgame_conic: match s.endgame_tolerance {
-            Some(t) => c.with_tolerance(t),
-            None => conic,
-        },
+        endgame_conic: tolerance(s.endgame_tolerance, conic),
         endgame_refine: s.endgame_refine,
     }
 }

@@ -1114,7 +1114,7 @@ pub fn solve<F: Float, M: Model<F>, O: Observer<F>>(
         pending = step <= settings.tol_trust_region
             && vc <= settings.tol_virtual_control
             && vb <= settings.tol_virtual_buffer;
-        endgame = step <= settings.endgame_step;
+        endgame = settings.endgame_step > F::ZERO && step <= settings.endgame_step;
     }
     if status != Status::Converged {
         copy(x, p.xbest);
