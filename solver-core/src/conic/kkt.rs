@@ -319,6 +319,30 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
         }
     }
 
+    /// What a solve of `width` interleaved right-hand sides works with: the
+    /// eliminated bounds, the values, the factor and the four solve buffers
+    /// cut to `width (n + p + m)` entries.
+    fn solve_parts(&mut self, width: usize) -> Option<SolveParts<'_, F>> {
+        let len = width.checked_mul(self.pat.dims.natural_dim())?;
+        Some(SolveParts {
+            bounds: Bounds {
+                pat: self.pat,
+                g: self.bound_g,
+                h: self.bound_h,
+                q: self.bound_q,
+                r: self.bound_r,
+            },
+            kval: self.kval,
+            diag_true: self.diag_true,
+            lx: self.lx,
+            dinv: self.dinv,
+            bperm: self.bperm.get_mut(..len)?,
+            xperm: self.xperm.get_mut(..len)?,
+            res: self.res.get_mut(..len)?,
+            corr: self.corr.get_mut(..len)?,
+        })
+    }
+
     /// Solves `K sol1 = rhs1` and `K sol2 = rhs2` (natural ordering) in one
     /// pass over the factor per triangular solve, each refined as in
     /// [`Kkt::solve`].
@@ -331,21 +355,18 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
         refine: &Refine<F>,
     ) {
         let pat = self.pat;
-        let nf = pat.dims.natural_dim();
-        let bounds = Bounds {
-            pat,
-            g: self.bound_g,
-            h: self.bound_h,
-            q: self.bound_q,
-            r: self.bound_r,
-        };
-        let (kval, diag_true, lx, dinv) = (&*self.kval, &*self.diag_true, &*self.lx, &*self.dinv);
-        let (Some(bperm), Some(xperm), Some(res), Some(corr)) = (
-            self.bperm.get_mut(..2 * nf),
-            self.xperm.get_mut(..2 * nf),
-            self.res.get_mut(..2 * nf),
-            self.corr.get_mut(..2 * nf),
-        ) else {
+        let Some(SolveParts {
+            bounds,
+            kval,
+            diag_true,
+            lx,
+            dinv,
+            bperm,
+            xperm,
+            res,
+            corr,
+        }) = self.solve_parts(2)
+        else {
             return;
         };
         bounds.gather::<2>(rhs1, bperm, xperm, 0);
@@ -431,21 +452,18 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
     /// rows included).
     pub fn solve(&mut self, rhs: &[F], sol: &mut [F], refine: &Refine<F>) {
         let pat = self.pat;
-        let nf = pat.dims.natural_dim();
-        let bounds = Bounds {
-            pat,
-            g: self.bound_g,
-            h: self.bound_h,
-            q: self.bound_q,
-            r: self.bound_r,
-        };
-        let (kval, diag_true, lx, dinv) = (&*self.kval, &*self.diag_true, &*self.lx, &*self.dinv);
-        let (Some(bperm), Some(xperm), Some(res), Some(corr)) = (
-            self.bperm.get_mut(..nf),
-            self.xperm.get_mut(..nf),
-            self.res.get_mut(..nf),
-            self.corr.get_mut(..nf),
-        ) else {
+        let Some(SolveParts {
+            bounds,
+            kval,
+            diag_true,
+            lx,
+            dinv,
+            bperm,
+            xperm,
+            res,
+            corr,
+        }) = self.solve_parts(1)
+        else {
             return;
         };
         bounds.gather::<1>(rhs, bperm, xperm, 0);
@@ -491,6 +509,19 @@ impl<'p, 'w, F: Float> Kkt<'p, 'w, F> {
         }
         bounds.scatter::<1>(xcur, sol, 0);
     }
+}
+
+/// The borrowed parts of one solve ([`Kkt::solve_parts`]).
+struct SolveParts<'a, F> {
+    bounds: Bounds<'a, F>,
+    kval: &'a [F],
+    diag_true: &'a [F],
+    lx: &'a [F],
+    dinv: &'a [F],
+    bperm: &'a mut [F],
+    xperm: &'a mut [F],
+    res: &'a mut [F],
+    corr: &'a mut [F],
 }
 
 /// The eliminated bound rows of a factored system, for solves over the
